@@ -1,0 +1,20 @@
+// Each subcommand registers itself on the CLI11 app and sets `run` to its action.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace rc::cli {
+
+// The action of the subcommand the user chose; returns the process exit status.
+using Action = std::function<int()>;
+
+void addCheckCommand(CLI::App& app, Action& run);
+void addFormatCommand(CLI::App& app, Action& run);
+
+// Exit statuses shared by the commands (decisions.md §2).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitModelErrors = 1;
+inline constexpr int kExitUsage = 2;
+
+}  // namespace rc::cli

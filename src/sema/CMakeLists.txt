@@ -1,0 +1,1 @@
+rc_library(sema DEPS rc_syntax)

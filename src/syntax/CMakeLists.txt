@@ -1,0 +1,1 @@
+rc_library(syntax DEPS fmt::fmt nlohmann_json::nlohmann_json)

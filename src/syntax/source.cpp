@@ -1,0 +1,72 @@
+#include "syntax/source.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace rc {
+
+SourceRange SourceRange::cover(SourceRange a, SourceRange b) {
+  if (!a.valid()) return b;
+  if (!b.valid()) return a;
+  return SourceRange{a.file, std::min(a.begin, b.begin), std::max(a.end, b.end)};
+}
+
+FileId SourceManager::addBuffer(std::string path, std::string text) {
+  files_.push_back(File{std::move(path), std::move(text), {}});
+  return static_cast<FileId>(files_.size() - 1);
+}
+
+FileId SourceManager::addFile(const std::string& path, std::string* error) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) {
+    if (error) *error = "no such file or folder";
+    return kNoFile;
+  }
+  if (S_ISDIR(st.st_mode)) {
+    if (error) *error = "is a folder, not a file";
+    return kNoFile;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    if (error) *error = "cannot be opened for reading (check its permissions)";
+    return kNoFile;
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) {
+    if (error) *error = "could not be read";
+    return kNoFile;
+  }
+  return addBuffer(path, std::move(buffer).str());
+}
+
+const std::vector<uint32_t>& SourceManager::lineStarts(FileId id) const {
+  const File& f = files_[id];
+  if (f.lineStarts.empty()) {
+    f.lineStarts.push_back(0);
+    for (uint32_t i = 0; i < f.text.size(); ++i)
+      if (f.text[i] == '\n') f.lineStarts.push_back(i + 1);
+  }
+  return f.lineStarts;
+}
+
+LineCol SourceManager::lineCol(FileId id, uint32_t offset) const {
+  const auto& starts = lineStarts(id);
+  auto it = std::upper_bound(starts.begin(), starts.end(), offset);
+  uint32_t line = static_cast<uint32_t>(it - starts.begin());  // >= 1 since starts[0] == 0
+  return LineCol{line, offset - starts[line - 1] + 1};
+}
+
+std::string_view SourceManager::lineText(FileId id, uint32_t line) const {
+  const auto& starts = lineStarts(id);
+  if (line == 0 || line > starts.size()) return {};
+  std::string_view text = files_[id].text;
+  uint32_t begin = starts[line - 1];
+  uint32_t end = line < starts.size() ? starts[line] - 1 : static_cast<uint32_t>(text.size());
+  if (end > begin && text[end - 1] == '\r') --end;
+  return text.substr(begin, end - begin);
+}
+
+}  // namespace rc

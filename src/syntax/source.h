@@ -1,0 +1,58 @@
+// Source files and positions. A position is a byte offset into one file; line and column
+// (1-based, columns counting bytes as clang does) are computed on demand from a line table.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rc {
+
+using FileId = uint32_t;
+inline constexpr FileId kNoFile = UINT32_MAX;
+
+// A half-open byte range [begin, end) in one file.
+struct SourceRange {
+  FileId file = kNoFile;
+  uint32_t begin = 0;
+  uint32_t end = 0;
+
+  bool valid() const { return file != kNoFile; }
+  // The smallest range covering both (same file assumed; an invalid side is ignored).
+  static SourceRange cover(SourceRange a, SourceRange b);
+};
+
+struct LineCol {
+  uint32_t line = 1;    // 1-based
+  uint32_t column = 1;  // 1-based, in bytes
+};
+
+// Owns the text of every file of a project. Files are never removed, so a FileId and a
+// string_view into its text stay valid for the manager's lifetime.
+class SourceManager {
+ public:
+  // Adds a file held in memory (tests, standard library, stdin). `path` is what diagnostics print.
+  FileId addBuffer(std::string path, std::string text);
+  // Reads a file from disk. Returns kNoFile and sets `error` when it cannot be read.
+  FileId addFile(const std::string& path, std::string* error);
+
+  std::string_view text(FileId id) const { return files_[id].text; }
+  const std::string& path(FileId id) const { return files_[id].path; }
+  size_t fileCount() const { return files_.size(); }
+
+  LineCol lineCol(FileId id, uint32_t offset) const;
+  // The text of line `line` (1-based) without its line break.
+  std::string_view lineText(FileId id, uint32_t line) const;
+
+ private:
+  struct File {
+    std::string path;
+    std::string text;
+    mutable std::vector<uint32_t> lineStarts;  // built lazily on first lookup
+  };
+  const std::vector<uint32_t>& lineStarts(FileId id) const;
+  std::vector<File> files_;
+};
+
+}  // namespace rc

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per folder under tests/ (syntax, sema, cli, corpus); sources are globbed.
+# The corpus is reached through ../shared/corpus from the project root; tests skip when absent.
+set(RC_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus")
+function(rc_test_binary dir)
+  cmake_parse_arguments(ARG "" "LABEL" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(test_${dir} ${srcs})
+  target_include_directories(test_${dir} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${dir} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${dir} PRIVATE
+    RC_CORPUS_DIR="${RC_CORPUS_DIR}"
+    RC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RC_ROBOCHART_BIN="$<TARGET_FILE:robochart>")
+  add_dependencies(test_${dir} robochart)
+  gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL})
+endfunction()
+
+rc_test_binary(syntax LABEL quick DEPS rc_syntax)
+rc_test_binary(sema LABEL quick DEPS rc_sema)
+rc_test_binary(cli LABEL quick DEPS rc_sema)
+rc_test_binary(corpus LABEL corpus DEPS rc_sema)
