@@ -8,7 +8,7 @@ packages=(
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
-optional=(clang libclang-rt-14-dev)
+optional=(clang libclang-rt-14-dev python3)
 
 missing=()
 for p in "${packages[@]}" "${optional[@]}"; do

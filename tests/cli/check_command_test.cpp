@@ -1,0 +1,104 @@
+// `robochart check` as a user runs it: exit statuses, text and JSON diagnostics (decisions.md §2).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli/run_command.h"
+
+namespace fs = std::filesystem;
+using rc::testing::runRobochart;
+
+namespace {
+
+// A fresh temporary folder with the given files, removed at the end of the test.
+struct TempProject {
+  fs::path dir;
+  explicit TempProject(const std::vector<std::pair<std::string, std::string>>& files) {
+    dir = fs::temp_directory_path() / ("rc-cli-" + std::to_string(::getpid()) + "-" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (auto& [name, text] : files) {
+      fs::create_directories((dir / name).parent_path());
+      std::ofstream(dir / name) << text;
+    }
+  }
+  ~TempProject() { fs::remove_all(dir); }
+};
+
+const char* kGood = R"(
+interface I { event e }
+stm S { uses I initial i0 state A { } transition t0 { from i0 to A } transition t1 { from A to A trigger e } }
+)";
+
+TEST(CheckCommand, ExampleModelPasses) {
+  auto r = runRobochart(std::string("check ") + RC_SOURCE_DIR + "/examples/obstacle-avoidance");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("0 errors"), std::string::npos) << r.output;
+}
+
+TEST(CheckCommand, MissingPathIsAUsageError) {
+  auto r = runRobochart("check /no/such/place.rct");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("/no/such/place.rct"), std::string::npos) << r.output;
+}
+
+TEST(CheckCommand, NoArgumentsIsAUsageError) {
+  EXPECT_EQ(runRobochart("check").status, 2);
+  EXPECT_EQ(runRobochart("no-such-command").status, 2);
+}
+
+TEST(CheckCommand, ValidProjectExitsZero) {
+  TempProject p({{"m.rct", kGood}});
+  auto r = runRobochart("check " + p.dir.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
+TEST(CheckCommand, ErrorsAreReportedLikeACompiler) {
+  TempProject p({{"m.rct", "stm S {\n  initial i0\n  state A { }\n  transition t0 { from i0 to Nowhere }\n}\n"}});
+  auto r = runRobochart("check " + p.dir.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  // file:line:col: error[CODE]: message, then the source line and a caret.
+  std::string where = (p.dir / "m.rct").string() + ":4:";
+  EXPECT_NE(r.output.find(where), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("error["), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Nowhere"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("^"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 error"), std::string::npos) << r.output;
+}
+
+TEST(CheckCommand, JsonFormat) {
+  TempProject p({{"m.rct", "stm S {\n  initial i0\n  state A { }\n  transition t0 { from i0 to Nowhere }\n}\n"}});
+  auto r = rc::testing::runRobochartStdout("check --format json " + p.dir.string());
+  EXPECT_EQ(r.status, 1);
+  auto j = nlohmann::json::parse(r.output);
+  ASSERT_TRUE(j.contains("diagnostics"));
+  ASSERT_GE(j["diagnostics"].size(), 1u);
+  auto d = j["diagnostics"][0];
+  for (const char* key : {"file", "line", "column", "end_line", "end_column", "severity", "code", "message", "notes"})
+    EXPECT_TRUE(d.contains(key)) << key;
+  EXPECT_EQ(d["line"], 4);
+  EXPECT_EQ(d["severity"], "error");
+  EXPECT_GE(j["errors"].get<int>(), 1);
+  EXPECT_TRUE(j.contains("warnings"));
+}
+
+TEST(CheckCommand, SeveralPathsFormOneProject) {
+  TempProject p({{"a/types.rct", "enumeration Dir { left right }\n"},
+                 {"b/m.rct", "stm S { var d : Dir = Dir::left initial i0 state A { } transition t0 { from i0 to A } }\n"}});
+  EXPECT_EQ(runRobochart("check " + (p.dir / "b").string()).status, 1);  // Dir unknown alone
+  auto r = runRobochart("check " + (p.dir / "a").string() + " " + (p.dir / "b/m.rct").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
+TEST(CheckCommand, BinaryGarbageGivesDiagnosticsNotACrash) {
+  std::string garbage;
+  for (int i = 0; i < 5000; ++i) garbage += static_cast<char>((i * 7919) % 256);
+  TempProject p({{"g.rct", garbage}});
+  auto r = runRobochart("check " + p.dir.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+}
+
+}  // namespace
