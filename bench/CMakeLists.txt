@@ -3,3 +3,7 @@ target_include_directories(bench_frontend PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_frontend PRIVATE rc_sema benchmark::benchmark)
 target_compile_definitions(bench_frontend PRIVATE RC_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus"
   RC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_check check_bench.cpp)
+target_include_directories(bench_check PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_check PRIVATE rc_check benchmark::benchmark)

@@ -58,6 +58,14 @@ struct Model {
   std::unordered_map<const ast::Decl*, const Type*> declType;
   std::unordered_map<const ast::Expr*, const Type*> exprType;
 
+  // Binders of quantifiers, lambdas, `the`, comprehensions, `let` and communication filters are
+  // not Decls: a NameRef naming one maps to the binder's Name node (inside its ast::Binder or
+  // ast::LetBinding) here instead of in qnTarget, and the binder's type is in binderType.
+  std::unordered_map<const ast::QualifiedName*, const ast::Name*> binderTarget;
+  std::unordered_map<const ast::Name*, const Type*> binderType;
+  // The type every type expression of the model denotes (casts, binders, declarations).
+  std::unordered_map<const ast::TypeExpr*, const Type*> typeExprType;
+
   const ast::Decl* target(const ast::QualifiedName& qn) const {
     auto it = qnTarget.find(&qn);
     return it == qnTarget.end() ? nullptr : it->second;
@@ -69,6 +77,14 @@ struct Model {
   const Type* typeOf(const ast::Expr& e) const {
     auto it = exprType.find(&e);
     return it == exprType.end() ? nullptr : it->second;
+  }
+  const Type* typeOf(const ast::TypeExpr& t) const {
+    auto it = typeExprType.find(&t);
+    return it == typeExprType.end() ? nullptr : it->second;
+  }
+  const ast::Name* binderOf(const ast::QualifiedName& qn) const {
+    auto it = binderTarget.find(&qn);
+    return it == binderTarget.end() ? nullptr : it->second;
   }
   const Type* typeOf(const ast::Decl& d) const {
     auto it = declType.find(&d);

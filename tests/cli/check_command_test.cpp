@@ -13,9 +13,11 @@ using rc::testing::runRobochart;
 namespace {
 
 // A fresh temporary folder with the given files, removed at the end of the test.
+using Files = std::vector<std::pair<std::string, std::string>>;
+
 struct TempProject {
   fs::path dir;
-  explicit TempProject(const std::vector<std::pair<std::string, std::string>>& files) {
+  explicit TempProject(const Files& files) {
     dir = fs::temp_directory_path() / ("rc-cli-" + std::to_string(::getpid()) + "-" +
                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir);
@@ -51,13 +53,13 @@ TEST(CheckCommand, NoArgumentsIsAUsageError) {
 }
 
 TEST(CheckCommand, ValidProjectExitsZero) {
-  TempProject p({{"m.rct", kGood}});
+  TempProject p(Files{{"m.rct", kGood}});
   auto r = runRobochart("check " + p.dir.string());
   EXPECT_EQ(r.status, 0) << r.output;
 }
 
 TEST(CheckCommand, ErrorsAreReportedLikeACompiler) {
-  TempProject p({{"m.rct", "stm S {\n  initial i0\n  state A { }\n  transition t0 { from i0 to Nowhere }\n}\n"}});
+  TempProject p(Files{{"m.rct", "stm S {\n  initial i0\n  state A { }\n  transition t0 { from i0 to Nowhere }\n}\n"}});
   auto r = runRobochart("check " + p.dir.string());
   EXPECT_EQ(r.status, 1) << r.output;
   // file:line:col: error[CODE]: message, then the source line and a caret.
@@ -70,7 +72,7 @@ TEST(CheckCommand, ErrorsAreReportedLikeACompiler) {
 }
 
 TEST(CheckCommand, JsonFormat) {
-  TempProject p({{"m.rct", "stm S {\n  initial i0\n  state A { }\n  transition t0 { from i0 to Nowhere }\n}\n"}});
+  TempProject p(Files{{"m.rct", "stm S {\n  initial i0\n  state A { }\n  transition t0 { from i0 to Nowhere }\n}\n"}});
   auto r = rc::testing::runRobochartStdout("check --format json " + p.dir.string());
   EXPECT_EQ(r.status, 1);
   auto j = nlohmann::json::parse(r.output);
@@ -86,7 +88,7 @@ TEST(CheckCommand, JsonFormat) {
 }
 
 TEST(CheckCommand, SeveralPathsFormOneProject) {
-  TempProject p({{"a/types.rct", "enumeration Dir { left right }\n"},
+  TempProject p(Files{{"a/types.rct", "enumeration Dir { left right }\n"},
                  {"b/m.rct", "stm S { var d : Dir = Dir::left initial i0 state A { } transition t0 { from i0 to A } }\n"}});
   EXPECT_EQ(runRobochart("check " + (p.dir / "b").string()).status, 1);  // Dir unknown alone
   auto r = runRobochart("check " + (p.dir / "a").string() + " " + (p.dir / "b/m.rct").string());
@@ -96,7 +98,7 @@ TEST(CheckCommand, SeveralPathsFormOneProject) {
 TEST(CheckCommand, BinaryGarbageGivesDiagnosticsNotACrash) {
   std::string garbage;
   for (int i = 0; i < 5000; ++i) garbage += static_cast<char>((i * 7919) % 256);
-  TempProject p({{"g.rct", garbage}});
+  TempProject p(Files{{"g.rct", garbage}});
   auto r = runRobochart("check " + p.dir.string());
   EXPECT_EQ(r.status, 1) << r.output;
 }

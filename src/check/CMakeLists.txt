@@ -1,0 +1,1 @@
+rc_library(check DEPS fmt::fmt)

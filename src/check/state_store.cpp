@@ -1,0 +1,136 @@
+#include "check/state_store.h"
+
+#include <cassert>
+#include <cstring>
+
+namespace rc::check {
+
+namespace {
+
+constexpr std::uint64_t kMul1 = 0x9E3779B97F4A7C15ull;
+constexpr std::uint64_t kMul2 = 0xC2B2AE3D27D4EB4Full;
+
+std::uint64_t mix(std::uint64_t x) {
+  x ^= x >> 32;
+  x *= kMul1;
+  x ^= x >> 29;
+  x *= kMul2;
+  x ^= x >> 32;
+  return x;
+}
+
+constexpr std::size_t kInitialSlots = 1024;  // a power of two
+
+}  // namespace
+
+std::uint64_t hashBytes(std::string_view bytes) {
+  std::uint64_t h = bytes.size() * kMul2;
+  const char* p = bytes.data();
+  std::size_t n = bytes.size();
+  while (n >= 8) {
+    std::uint64_t word;
+    std::memcpy(&word, p, 8);
+    h = mix(h ^ word) + kMul1;
+    p += 8;
+    n -= 8;
+  }
+  if (n > 0) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, p, n);
+    h = mix(h ^ word ^ (std::uint64_t{n} << 59)) + kMul1;
+  }
+  return mix(h);
+}
+
+StateStore::StateStore(std::size_t fixedWidth) : fixedWidth_(fixedWidth), table_(kInitialSlots, 0) {
+  if (fixedWidth_ == 0) offsets_.push_back(0);
+}
+
+std::string_view StateStore::state(StateId id) const {
+  if (fixedWidth_ > 0)
+    return {stateChunks_[id >> kChunkShift].get() + (id & kChunkMask) * fixedWidth_, fixedWidth_};
+  return {arena_.data() + offsets_[id], offsets_[id + 1] - offsets_[id]};
+}
+
+bool StateStore::equalsStored(StateId id, std::string_view state) const {
+  std::string_view stored = this->state(id);
+  return stored.size() == state.size() && std::memcmp(stored.data(), state.data(), state.size()) == 0;
+}
+
+StateId StateStore::find(std::string_view state) const {
+  const std::uint64_t hash = hashBytes(state);
+  const std::uint64_t tag = hash >> 32;
+  const std::size_t mask = table_.size() - 1;
+  for (std::size_t i = slotIndex(hash);; i = (i + 1) & mask) {
+    const Slot slot = table_[i];
+    if (slot == 0) return kNoState;
+    const auto id = static_cast<StateId>((slot & 0xFFFFFFFFu) - 1);
+    if ((slot >> 32) == tag && equalsStored(id, state)) return id;
+  }
+}
+
+StateStore::InsertResult StateStore::insertHashed(std::string_view state, std::uint64_t hash,
+                                                  StateId parent, Label label) {
+  assert(fixedWidth_ == 0 || state.size() == fixedWidth_);
+  // Grow at 3/4 load: linear probing stays short and a slot costs at most 8/0.375 bytes/state.
+  if ((size() + 1) * 4 > table_.size() * 3) grow();
+  const std::uint64_t tag = hash >> 32;
+  const std::size_t mask = table_.size() - 1;
+  std::size_t i = slotIndex(hash);
+  for (;; i = (i + 1) & mask) {
+    const Slot slot = table_[i];
+    if (slot == 0) break;
+    const auto id = static_cast<StateId>((slot & 0xFFFFFFFFu) - 1);
+    if ((slot >> 32) == tag && equalsStored(id, state)) return {id, false};
+  }
+  assert(size() < kNoState - 1);
+  const auto id = static_cast<StateId>(size_);
+  table_[i] = (tag << 32) | (std::uint64_t{id} + 1);
+  if ((id & kChunkMask) == 0) {
+    parentChunks_.push_back(std::make_unique_for_overwrite<std::uint64_t[]>(kChunkStates));
+    if (fixedWidth_ > 0) stateChunks_.push_back(std::make_unique_for_overwrite<char[]>(kChunkStates * fixedWidth_));
+  }
+  parentChunks_.back()[id & kChunkMask] = (std::uint64_t{label} << 32) | parent;
+  if (fixedWidth_ > 0) {
+    std::memcpy(stateChunks_.back().get() + (id & kChunkMask) * fixedWidth_, state.data(), fixedWidth_);
+  } else {
+    arena_.append(state.data(), state.size());
+    offsets_.push_back(arena_.size());
+  }
+  ++size_;
+  return {id, true};
+}
+
+void StateStore::grow() {
+  std::vector<Slot> bigger(table_.size() * 2, 0);
+  const std::size_t mask = bigger.size() - 1;
+  for (const Slot slot : table_) {
+    if (slot == 0) continue;
+    const auto id = static_cast<StateId>((slot & 0xFFFFFFFFu) - 1);
+    std::size_t i = hashBytes(state(id)) & mask;
+    while (bigger[i] != 0) i = (i + 1) & mask;
+    bigger[i] = slot;
+  }
+  table_.swap(bigger);
+}
+
+std::vector<StateId> StateStore::pathFromRoot(StateId id) const {
+  std::vector<StateId> path;
+  for (StateId at = id; at != kNoState; at = parent(at)) path.push_back(at);
+  return {path.rbegin(), path.rend()};
+}
+
+std::size_t StateStore::memoryBytes() const {
+  return stateChunks_.size() * kChunkStates * fixedWidth_ + arena_.capacity() +
+         offsets_.capacity() * sizeof(std::uint64_t) +
+         parentChunks_.size() * kChunkStates * sizeof(std::uint64_t) +
+         table_.capacity() * sizeof(Slot);
+}
+
+std::size_t StateStore::memoryBytesAfterGrowth() const {
+  std::size_t bytes = memoryBytes();
+  if ((size() + 1) * 4 > table_.size() * 3) bytes += table_.size() * 2 * sizeof(Slot);
+  return bytes;
+}
+
+}  // namespace rc::check

@@ -1,0 +1,94 @@
+// The narrow waist of the checker (architecture.md): every algorithm in check/ is written once
+// against `TransitionSystem`, and everything that can be checked (RoboChart semantics, CSP
+// processes, contexts built around them, products) implements it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+
+namespace rc::check {
+
+// A visible event is a number in [0, eventCount()). Labels are events plus two special values.
+using EventId = std::uint32_t;
+using Label = std::uint32_t;
+inline constexpr Label kTau = 0xFFFFFFFFu;   // internal step τ
+inline constexpr Label kTick = 0xFFFFFFFEu;  // successful termination ✓
+inline constexpr Label kFirstSpecialLabel = kTick;
+
+constexpr bool isVisible(Label label) { return label < kFirstSpecialLabel; }
+
+// A non-owning reference to a callable, so that successor enumeration costs one indirect call
+// per transition and never allocates (std::function may). The callable must outlive the call.
+template <class Signature>
+class FunctionRef;
+
+template <class Result, class... Args>
+class FunctionRef<Result(Args...)> {
+ public:
+  template <class Callable,
+            class = std::enable_if_t<!std::is_same_v<std::decay_t<Callable>, FunctionRef>>>
+  FunctionRef(Callable&& callable)  // NOLINT: implicit on purpose, like std::function
+      : object_(const_cast<void*>(static_cast<const void*>(&callable))),
+        call_([](void* object, Args... args) -> Result {
+          return (*static_cast<std::remove_reference_t<Callable>*>(object))(
+              std::forward<Args>(args)...);
+        }) {}
+
+  Result operator()(Args... args) const { return call_(object_, std::forward<Args>(args)...); }
+
+ private:
+  void* object_;
+  Result (*call_)(void*, Args...);
+};
+
+// Receives one transition: its label and the target state. The view is valid only during the
+// call; whoever keeps the state copies it.
+using SuccessorCallback = FunctionRef<void(Label, std::string_view)>;
+
+// A labelled transition system explored on the fly.
+//
+// States are byte strings the system defines. They must be canonical (two byte strings are the
+// same state iff they are equal), and should be short and, where possible, of one fixed width
+// (`stateWidth()`), which lets the state store drop per-state offsets. The visited set belongs
+// to the algorithm, never to the system.
+//
+// `forEachSuccessor` is not const: a system may keep scratch buffers so that it allocates
+// nothing per transition in steady state. One instance serves one thread.
+class TransitionSystem {
+ public:
+  virtual ~TransitionSystem() = default;
+
+  // The visible alphabet: ids 0..eventCount()-1 with printable names (RoboTool's spelling for
+  // RoboChart systems, e.g. `test1::S::a.in`).
+  virtual std::size_t eventCount() const = 0;
+  virtual std::string_view eventName(EventId event) const = 0;
+
+  // The id of `tock` for timed systems; none for untimed ones. `tock` is an ordinary visible
+  // event otherwise: the system itself applies maximal progress (semantics.md §6.1).
+  virtual std::optional<EventId> tockEvent() const = 0;
+
+  // The width in bytes of every state, or 0 when widths vary.
+  virtual std::size_t stateWidth() const = 0;
+
+  // Writes the initial state into `out` (replacing its contents).
+  virtual void initialState(std::string& out) = 0;
+
+  // Calls `callback` once per outgoing transition of `state`, in a deterministic order. The
+  // callback may be called with the same (label, target) twice; algorithms tolerate it.
+  // `state` is only read during the call and may point into the caller's storage.
+  virtual void forEachSuccessor(std::string_view state, SuccessorCallback callback) = 0;
+
+  // A human-readable description of a state for counter-examples (the configuration of every
+  // machine for RoboChart systems). The default prints the bytes in hexadecimal.
+  virtual std::string describeState(std::string_view state) const;
+};
+
+// "τ", "✓" or the event's name.
+std::string labelName(const TransitionSystem& system, Label label);
+
+}  // namespace rc::check

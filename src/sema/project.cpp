@@ -1,0 +1,113 @@
+// Loading a project: which files belong to it (decisions.md §1) and the standard packages.
+#include "sema/project.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <system_error>
+
+#include "sema/stdlib.h"
+#include "syntax/parser.h"
+
+namespace rc::sema {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool isProjectFile(const fs::path& p) {
+  std::string ext = p.extension().string();
+  return ext == ".rct" || ext == ".assertions";
+}
+
+// Hidden folders (".git", ".settings") and RoboTool's generated `csp-gen/` are not part of
+// the model.
+bool skipFolder(const fs::path& p) {
+  std::string name = p.filename().string();
+  return name == "csp-gen" || (!name.empty() && name[0] == '.');
+}
+
+void collectFolder(const fs::path& root, std::vector<std::string>& out,
+                   std::vector<std::string>& ioErrors) {
+  std::error_code ec;
+  fs::recursive_directory_iterator it(root, fs::directory_options::none, ec);
+  if (ec) {
+    ioErrors.push_back(root.string() + ": cannot read folder (" + ec.message() + ")");
+    return;
+  }
+  std::vector<std::string> found;
+  for (auto end = fs::recursive_directory_iterator(); it != end; it.increment(ec)) {
+    if (ec) {
+      ioErrors.push_back(root.string() + ": cannot read folder (" + ec.message() + ")");
+      return;
+    }
+    std::error_code sec;
+    if (it->is_directory(sec)) {
+      if (skipFolder(it->path())) it.disable_recursion_pending();
+      continue;
+    }
+    if (it->is_regular_file(sec) && isProjectFile(it->path())) found.push_back(it->path().string());
+  }
+  std::sort(found.begin(), found.end());
+  out.insert(out.end(), found.begin(), found.end());
+}
+
+}  // namespace
+
+std::vector<std::string> collectProjectFiles(const std::vector<std::string>& paths,
+                                             std::vector<std::string>& ioErrors) {
+  std::vector<std::string> out;
+  for (const auto& p : paths) {
+    std::error_code ec;
+    fs::file_status st = fs::status(p, ec);
+    if (ec || !fs::exists(st)) {
+      ioErrors.push_back(p + ": no such file or folder");
+      continue;
+    }
+    if (fs::is_directory(st))
+      collectFolder(p, out, ioErrors);
+    else
+      out.push_back(p);
+  }
+  // The same file named twice (a folder and a file in it) is loaded once.
+  std::vector<std::string> unique;
+  std::set<std::string> seen;
+  for (auto& f : out) {
+    std::error_code ec;
+    fs::path canon = fs::weakly_canonical(f, ec);
+    if (seen.insert(ec ? f : canon.string()).second) unique.push_back(std::move(f));
+  }
+  return unique;
+}
+
+void loadProject(const std::vector<FileId>& files, Model& model, DiagnosticEngine& diags) {
+  SourceManager& sm = *model.sources;
+  // Which standard packages the project declares itself, and where (first declaration).
+  std::map<std::string, const ast::File*> replaced;
+  std::set<std::string> standard;
+  for (const auto& b : builtinSources()) standard.insert(b.package);
+  for (FileId id : files) {
+    auto file = parseFile(sm, id, diags);
+    if (!file) continue;
+    if (file->package && !file->isAssertions) {
+      std::string pkg = file->package->str();
+      if (standard.count(pkg) && !replaced.count(pkg)) {
+        replaced[pkg] = file.get();
+        diags.warning("Stdlib", file->package->range,
+                      "package '" + pkg + "' replaces the standard package of the same name shipped with the tool")
+            .notes.push_back({{}, "remove this file from the project to use the built-in '" + pkg + "'"});
+      }
+    }
+    model.files.push_back(std::move(file));
+  }
+  for (const auto& b : builtinSources()) {
+    if (replaced.count(b.package)) continue;
+    FileId id = sm.addBuffer(b.path, b.text);
+    auto file = parse(sm, id, diags, ParseOptions{});
+    if (!file) continue;
+    model.builtinFiles.push_back(file.get());
+    model.files.push_back(std::move(file));
+  }
+}
+
+}  // namespace rc::sema

@@ -1,0 +1,114 @@
+// Loading a project: which files a folder contributes, the standard packages, replacement.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sema/project.h"
+#include "test_util.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using rc::sema::collectProjectFiles;
+
+class TempFolder {
+ public:
+  TempFolder() {
+    path_ = fs::temp_directory_path() / ("rc_project_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  fs::path write(const std::string& rel, const std::string& text = "") {
+    fs::path p = path_ / rel;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p;
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::vector<std::string> relative(const std::vector<std::string>& files, const fs::path& base) {
+  std::vector<std::string> out;
+  for (const auto& f : files) out.push_back(fs::relative(f, base).generic_string());
+  return out;
+}
+
+TEST(CollectProjectFiles, RecursesSortsAndSkipsGeneratedAndHiddenFolders) {
+  TempFolder t;
+  t.write("b.rct");
+  t.write("a.rct");
+  t.write("sub/deeper/c.rct");
+  t.write("sub/x.assertions");
+  t.write("notes.txt");
+  t.write("csp-gen/gen.rct");
+  t.write("csp-gen/timed/gen2.rct");
+  t.write(".hidden/h.rct");
+  t.write("sub/.git/g.rct");
+  std::vector<std::string> io;
+  auto files = collectProjectFiles({t.path().string()}, io);
+  EXPECT_TRUE(io.empty());
+  EXPECT_EQ(relative(files, t.path()),
+            (std::vector<std::string>{"a.rct", "b.rct", "sub/deeper/c.rct", "sub/x.assertions"}));
+}
+
+TEST(CollectProjectFiles, FileArgumentContributesItselfWhateverItsExtension) {
+  TempFolder t;
+  auto f = t.write("model.txt");
+  t.write("other.rct");
+  std::vector<std::string> io;
+  auto files = collectProjectFiles({f.string()}, io);
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(files[0], f.string());
+}
+
+TEST(CollectProjectFiles, SameFileTwiceIsLoadedOnce) {
+  TempFolder t;
+  auto f = t.write("a.rct");
+  std::vector<std::string> io;
+  auto files = collectProjectFiles({t.path().string(), f.string()}, io);
+  EXPECT_EQ(files.size(), 1u);
+}
+
+TEST(CollectProjectFiles, MissingPathIsAnIoError) {
+  std::vector<std::string> io;
+  auto files = collectProjectFiles({"/definitely/not/here.rct"}, io);
+  EXPECT_TRUE(files.empty());
+  ASSERT_EQ(io.size(), 1u);
+  EXPECT_EQ(io[0], "/definitely/not/here.rct: no such file or folder");
+}
+
+TEST(LoadProject, StandardPackagesAreAlwaysThere) {
+  auto p = rc::test::checkText("stm S { initial i  state s { }  transition t { from i to s } }");
+  EXPECT_EQ(p->model.builtinFiles.size(), 5u);
+  for (const char* pkg : {"core", "set_toolkit", "relation_toolkit", "function_toolkit", "sequence_toolkit"}) {
+    ASSERT_TRUE(p->model.packages.count(pkg)) << pkg;
+    EXPECT_TRUE(p->model.packages.at(pkg).builtin) << pkg;
+  }
+  EXPECT_EQ(p->sources.path(p->model.builtinFiles[1]->id), "<builtin>/set_toolkit.rct");
+  EXPECT_EQ(p->model.packages.at("core").elements.count("nat"), 1u);
+  EXPECT_EQ(p->model.packages.at("sequence_toolkit").elements.count("size"), 1u);
+  EXPECT_EQ(p->diags.errorCount(), 0u) << rc::test::allDiags(*p);
+  EXPECT_EQ(p->diags.warningCount(), 0u) << rc::test::allDiags(*p);
+}
+
+TEST(LoadProject, ProjectFileReplacesAStandardPackageWithAWarning) {
+  auto p = rc::test::checkText({{"mine.rct", "package set_toolkit\nfunction union(a : Set(?X), b : Set(?X)) : Set(?X) { }\n"},
+                                {"use.rct", "import set_toolkit::*\ninterface I { const c : Set(nat) = union({1}, {2}) }\n"}});
+  EXPECT_TRUE(rc::test::hasDiag(*p, "Stdlib", "replaces the standard package"));
+  EXPECT_EQ(p->model.builtinFiles.size(), 4u);
+  const auto& pkg = p->model.packages.at("set_toolkit");
+  EXPECT_FALSE(pkg.builtin);
+  EXPECT_EQ(pkg.elements.size(), 1u);  // only the project's own `union`
+  EXPECT_EQ(p->diags.errorCount(), 0u) << rc::test::allDiags(*p);
+}
+
+}  // namespace

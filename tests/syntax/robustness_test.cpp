@@ -1,0 +1,149 @@
+// The parser never crashes, hangs or overflows the stack: deep nesting, garbage, truncation,
+// NUL bytes, invalid UTF-8, and very large files.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "syntax/parser.h"
+
+namespace {
+
+struct Result {
+  size_t errors = 0;
+  std::vector<std::string> codes;
+  size_t items = 0;
+};
+
+Result parseString(std::string text, bool assertions = false) {
+  rc::SourceManager sm;
+  rc::DiagnosticEngine diags;
+  rc::FileId id = sm.addBuffer(assertions ? "x.assertions" : "x.rct", std::move(text));
+  auto file = rc::parseFile(sm, id, diags);
+  Result r;
+  r.errors = diags.errorCount();
+  for (const auto& d : diags.all()) r.codes.push_back(d.code);
+  r.items = file ? file->items.size() : 0;
+  return r;
+}
+
+std::string repeat(std::string_view s, int n) {
+  std::string out;
+  out.reserve(s.size() * n);
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+TEST(Robustness, DeepParenthesesGiveNestingTooDeep) {
+  auto r = parseString("stm A { state S { entry x = " + repeat("(", 10000) + "1" + repeat(")", 10000) +
+                       " } state T { } }");
+  EXPECT_EQ(r.codes, std::vector<std::string>{"P2"});
+}
+
+TEST(Robustness, DeepBracesGiveNestingTooDeep) {
+  auto r = parseString("stm A " + repeat("{ state S ", 10000) + repeat("}", 10000) + " }\nstm B { }");
+  EXPECT_EQ(r.codes, std::vector<std::string>{"P2"});
+  EXPECT_EQ(r.items, 2u);
+}
+
+TEST(Robustness, DeepIfsGiveNestingTooDeep) {
+  auto r = parseString("stm A { state S { entry " + repeat("if x then ", 10000) + "skip" +
+                       repeat(" end", 10000) + " } }");
+  EXPECT_EQ(r.codes, std::vector<std::string>{"P2"});
+}
+
+TEST(Robustness, DeepExpressionsOfEveryKind) {
+  for (std::string_view open : {"{", "[|", "(|", "<", "not ", "- ", "Set(", "[", "if a then "}) {
+    std::string src = "function f() : " + (open == std::string_view("Set(") ? repeat(open, 5000) : "int") +
+                      " { postcondition " + repeat(open, 5000) + " }";
+    auto r = parseString(src);
+    ASSERT_FALSE(r.codes.empty()) << open;
+    EXPECT_EQ(r.codes[0], "P2") << open;
+    EXPECT_LE(r.errors, 3u) << open;
+  }
+}
+
+TEST(Robustness, BinaryGarbage) {
+  std::string garbage;
+  uint32_t x = 12345;
+  for (int i = 0; i < 200000; ++i) {
+    x = x * 1103515245u + 12345u;
+    garbage += static_cast<char>(x >> 24);
+  }
+  auto r = parseString(garbage);
+  EXPECT_GT(r.errors, 0u);
+  EXPECT_LE(r.errors, 202u);  // both the lexer and the parser cap their errors
+  auto a = parseString(garbage, true);
+  EXPECT_GT(a.errors, 0u);
+}
+
+TEST(Robustness, NulBytesAndInvalidUtf8) {
+  auto r = parseString(std::string("stm A {\0\0\0 state S { } }", 24));
+  EXPECT_EQ(r.codes, std::vector<std::string>{"LEX5"});
+  EXPECT_EQ(r.items, 1u);
+  auto u = parseString("stm A { \xe2\x82 state S { } }");
+  EXPECT_EQ(u.codes, std::vector<std::string>{"LEX5"});
+}
+
+TEST(Robustness, UnterminatedThings) {
+  EXPECT_EQ(parseString("stm A { /* x").codes, (std::vector<std::string>{"P1", "LEX3"}));
+  EXPECT_FALSE(parseString("stm A { state S { entry e ! \"abc").codes.empty());
+  EXPECT_EQ(parseString("csp S csp-begin a = b", true).codes, std::vector<std::string>{"LEX6"});
+  for (std::string cut : {"stm", "stm A", "stm A {", "stm A { transition", "stm A { transition t { from",
+                          "function f(", "interface I { op(", "assertion", "assertion a : M is"}) {
+    EXPECT_GT(parseString(cut, true).errors, 0u) << cut;
+  }
+}
+
+std::string readFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Robustness, TruncationAtEvery97thByte) {
+  std::filesystem::path corpus(RC_CORPUS_DIR);
+  std::filesystem::path rct = corpus / "robochart-tests/AutonomousChemicalDetector/Movement.rct";
+  std::filesystem::path asn = corpus / "robochart-tests/ChemicalDetector/ChemicalDetector.assertions";
+  if (!std::filesystem::exists(rct) || !std::filesystem::exists(asn))
+    GTEST_SKIP() << "corpus not found at " << corpus;
+  for (auto [path, assertions] : {std::pair{rct, false}, std::pair{asn, true}}) {
+    std::string text = readFile(path);
+    ASSERT_FALSE(text.empty());
+    for (size_t n = 0; n < text.size(); n += 97) parseString(text.substr(0, n), assertions);
+  }
+}
+
+TEST(Robustness, LargeFileParsesQuickly) {
+  // Typical model text: declarations, comments and indentation, not only dense expressions.
+  std::string unit =
+      "// A machine that counts events and reports them.\n"
+      "stm Counter {\n"
+      "    uses Events requires Ops\n"
+      "    var x : nat = 0\n"
+      "    initial i\n"
+      "    state Counting {\n"
+      "        entry x = x + 1 ; report ! (x * 2)\n"
+      "    }\n"
+      "    /* the only transition */\n"
+      "    transition t {\n"
+      "        from i to Counting\n"
+      "        trigger tick ? x\n"
+      "        condition x > 0 /\\ not x == 3\n"
+      "        action stop()\n"
+      "    }\n"
+      "}\n\n";
+  std::string text;
+  while (text.size() < 20u * 1024 * 1024) text += unit;
+  auto start = std::chrono::steady_clock::now();
+  auto r = parseString(text);
+  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.errors, 0u);
+  EXPECT_EQ(r.items, text.size() / unit.size());
+  std::printf("[ info ] 20 MB parsed in %.3f s (%.0f MB/s)\n", secs, text.size() / secs / 1e6);
+}
+
+}  // namespace
