@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstring>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -22,8 +23,9 @@ namespace rc::check {
 
 namespace {
 
-// P × P synchronised on visible events and ✓, as a TransitionSystem over pair states. After
-// each expansion it tells whether the pair violates determinism.
+// P × P synchronised on visible events and ✓, as a TransitionSystem over pair states. While
+// expanding it records the pairs that violate determinism (the explorer expands states in
+// batches, so the visitor looks its state up rather than asking about "the last" expansion).
 class SelfProduct final : public TransitionSystem {
  public:
   explicit SelfProduct(TransitionSystem& base) : base_(base), width_(base.stateWidth()) {}
@@ -43,7 +45,7 @@ class SelfProduct final : public TransitionSystem {
     const auto [p, q] = split(pair);
     collect(p, pOut_, pArena_);
     collect(q, qOut_, qArena_);
-    findViolation();
+    findViolation(pair);
     for (const Out& out : pOut_)
       if (out.label == kTau) emit(callback, kTau, target(pArena_, out), q);
     for (const Out& out : qOut_)
@@ -66,11 +68,18 @@ class SelfProduct final : public TransitionSystem {
     return {pair.substr(4, length), pair.substr(4 + length)};
   }
 
-  // Set by the last expansion when the pair (p, q) has p accepting `violation` and q refusing
-  // it; acceptTarget is p's state after it, and refusal describes q.
-  std::optional<Label> violation;
-  std::string acceptTarget;
-  std::string refusal;
+  // A pair (p, q) where p accepts `event` and q refuses it; acceptTarget is p's state after
+  // it, and refusal describes q.
+  struct Violation {
+    Label event;
+    std::string acceptTarget;
+    std::string refusal;
+  };
+  const Violation* violationAt(std::string_view pair) const {
+    if (violations_.empty()) return nullptr;  // the common case costs nothing
+    const auto found = violations_.find(std::string(pair));
+    return found == violations_.end() ? nullptr : &found->second;
+  }
 
  private:
   struct Out {
@@ -108,8 +117,7 @@ class SelfProduct final : public TransitionSystem {
     std::sort(outs.begin(), outs.end(), [](const Out& a, const Out& b) { return a.label < b.label; });
   }
 
-  void findViolation() {
-    violation.reset();
+  void findViolation(std::string_view pair) {
     bool qStable = true, qTick = false;
     for (const Out& out : qOut_) {
       qStable = qStable && out.label != kTau;
@@ -122,8 +130,7 @@ class SelfProduct final : public TransitionSystem {
       for (const Out& qo : qOut_) qHasA = qHasA || qo.label == a;
       const bool refuses = a == kTick ? (qStable && !qTick) : (qTick || (qStable && !qHasA));
       if (!refuses) continue;
-      violation = a;
-      acceptTarget.assign(target(pArena_, out));
+      std::string refusal;
       if (a != kTick && qTick) {
         refusal = "it can terminate, so it can refuse every event";
       } else {
@@ -135,6 +142,7 @@ class SelfProduct final : public TransitionSystem {
         }
         refusal = fmt::format("it is stable and offers only {{{}}}", offered);
       }
+      violations_.emplace(std::string(pair), Violation{a, std::string(target(pArena_, out)), std::move(refusal)});
       return;
     }
   }
@@ -143,6 +151,7 @@ class SelfProduct final : public TransitionSystem {
   std::size_t width_;
   std::vector<Out> pOut_, qOut_;
   std::string pArena_, qArena_, scratch_;
+  std::unordered_map<std::string, Violation> violations_;
 };
 
 Path project(const Path& pairs, const SelfProduct& product, bool first) {
@@ -174,8 +183,10 @@ CheckResult checkDeterministic(TransitionSystem& system, const CheckOptions& opt
   SelfProduct product(system);
   Explorer explorer(product, options);
   StateId culprit = kNoState;
+  const SelfProduct::Violation* violation = nullptr;
   const auto outcome = explorer.run([&](StateId id, std::span<const Successor>) {
-    if (!product.violation) return false;
+    violation = product.violationAt(explorer.store().state(id));
+    if (violation == nullptr) return false;
     culprit = id;
     return true;
   });
@@ -186,13 +197,13 @@ CheckResult checkDeterministic(TransitionSystem& system, const CheckOptions& opt
   CounterExample example;
   example.path = project(pairs, product, false);
   Path accepting = project(pairs, product, true);
-  accepting.steps.push_back(Step{*product.violation, product.acceptTarget});
+  accepting.steps.push_back(Step{violation->event, violation->acceptTarget});
   example.other = std::move(accepting);
-  example.event = *product.violation;
+  example.event = violation->event;
   example.failure = fmt::format(
       "not deterministic: after {} the process can do {} but can also refuse it: {}",
-      formatTrace(system, example.path.visibleTrace()), labelName(system, *product.violation),
-      product.refusal);
+      formatTrace(system, example.path.visibleTrace()), labelName(system, violation->event),
+      violation->refusal);
   result.counterExample = std::move(example);
   return result;
 }

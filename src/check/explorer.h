@@ -34,7 +34,9 @@ class Explorer {
   };
 
   // The visitor sees each state once, in BFS order, with all its transitions; it returns true
-  // to stop. It may read store() but must not insert into it.
+  // to stop. It may read store() but must not insert into it. States are expanded in small
+  // batches before they are visited, so a visitor must not assume that the system's last
+  // forEachSuccessor call was for the state it is visiting.
   using Visitor = FunctionRef<bool(StateId, std::span<const Successor>)>;
   Outcome run(Visitor visit);
 

@@ -19,25 +19,39 @@ std::uint64_t mix(std::uint64_t x) {
   return x;
 }
 
+std::uint64_t load64(const char* p) {
+  std::uint64_t word;
+  std::memcpy(&word, p, 8);
+  return word;
+}
+
+std::uint32_t load32(const char* p) {
+  std::uint32_t word;
+  std::memcpy(&word, p, 4);
+  return word;
+}
+
 constexpr std::size_t kInitialSlots = 1024;  // a power of two
 
 }  // namespace
 
 std::uint64_t hashBytes(std::string_view bytes) {
-  std::uint64_t h = bytes.size() * kMul2;
+  // One multiply per 8-byte word and a full avalanche at the end. The tail is read with fixed-size
+  // (possibly overlapping) loads, never a variable-length copy; the length is in the seed, so
+  // overlapping reads cannot make two strings of different lengths collide systematically.
   const char* p = bytes.data();
   std::size_t n = bytes.size();
-  while (n >= 8) {
-    std::uint64_t word;
-    std::memcpy(&word, p, 8);
-    h = mix(h ^ word) + kMul1;
-    p += 8;
-    n -= 8;
-  }
-  if (n > 0) {
-    std::uint64_t word = 0;
-    std::memcpy(&word, p, n);
-    h = mix(h ^ word ^ (std::uint64_t{n} << 59)) + kMul1;
+  std::uint64_t h = (n + 1) * kMul2;
+  auto absorb = [&h](std::uint64_t word) {
+    h = (h ^ word) * kMul1;
+    h ^= h >> 29;
+  };
+  for (; n >= 8; p += 8, n -= 8) absorb(load64(p));
+  if (n >= 4) {
+    absorb(load32(p) | (std::uint64_t{load32(p + n - 4)} << 32));
+  } else if (n > 0) {
+    const auto byte = [p](std::size_t i) { return std::uint64_t{static_cast<unsigned char>(p[i])}; };
+    absorb(byte(0) | (byte(n / 2) << 8) | (byte(n - 1) << 16));
   }
   return mix(h);
 }
