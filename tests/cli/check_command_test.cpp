@@ -104,3 +104,14 @@ TEST(CheckCommand, BinaryGarbageGivesDiagnosticsNotACrash) {
 }
 
 }  // namespace
+
+namespace {
+// A truncated file reports its syntax error, not the structural rules the cut made false.
+TEST(CheckCommand, SyntaxErrorsHoldBackStructuralRules) {
+  TempProject p(Files{{"m.rct", "stm S { initial i0 state A { } /* cut here"}});
+  auto r = runRobochart("check " + p.dir.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("error[LEX"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("IJ2"), std::string::npos) << r.output;
+}
+}  // namespace
