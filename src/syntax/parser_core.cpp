@@ -12,8 +12,9 @@ Parser::Parser(const SourceManager& sm, FileId file, DiagnosticEngine& diags, Pa
   toks_ = std::move(lexed.tokens);
   lexDiags_ = std::move(lexed.diagnostics);
   // Garbage tokens were reported by the lexer; the parser never sees them, so one run of bad
-  // bytes gives one diagnostic and no cascade of "expected …" errors.
-  std::erase_if(toks_, [](const Token& t) { return t.kind == TK::Garbage; });
+  // bytes gives one diagnostic and no cascade of "expected …" errors. Every garbage run comes
+  // with a lexer diagnostic, so a clean file (the common case) skips this pass.
+  if (!lexDiags_.empty()) std::erase_if(toks_, [](const Token& t) { return t.kind == TK::Garbage; });
 }
 
 std::unique_ptr<ast::File> Parser::run() {
@@ -171,14 +172,18 @@ bool Parser::atStatementFollow() const {
 // ---------------------------------------------------------------------------------------------
 // Names
 
-ast::Name Parser::takeName() {
+void Parser::takeNameInto(ast::Name& out) {
   const Token& t = advance();
-  ast::Name n;
   std::string_view s = text(t);
-  n.escaped = t.escaped();
-  if (n.escaped) s.remove_prefix(1);
-  n.text = std::string(s);
-  n.range = rangeOf(t);
+  out.escaped = t.escaped();
+  if (out.escaped) s.remove_prefix(1);
+  out.text.assign(s.data(), s.size());  // in place: no temporary string, no move
+  out.range = rangeOf(t);
+}
+
+ast::Name Parser::takeName() {
+  ast::Name n;
+  takeNameInto(n);
   return n;
 }
 
@@ -192,19 +197,21 @@ bool Parser::parseName(ast::Name& out, const LazyText& what) {
       expectedHere(what);
     return false;
   }
-  out = takeName();
+  takeNameInto(out);
   return true;
 }
 
 bool Parser::parseQualifiedName(ast::QualifiedName& out, const LazyText& what, bool allowWildcard) {
   uint32_t begin = startOffset();
-  ast::Name n;
-  if (!parseName(n, what)) return false;
-  out.parts.push_back(std::move(n));
+  if (!atName()) {
+    ast::Name unused;
+    return parseName(unused, what);  // reports the error
+  }
+  takeNameInto(out.parts.emplace_back());
   while (true) {
     if (at(TK::ColonColon) && kind(1) == TK::Ident) {
       advance();
-      out.parts.push_back(takeName());
+      takeNameInto(out.parts.emplace_back());
       continue;
     }
     if (at(TK::ColonColon)) {

@@ -22,6 +22,7 @@ ExprPtr makeBinary(ast::BinaryOp op, ExprPtr l, ExprPtr r) {
   e->kind = ExprKind::Binary;
   e->bop = op;
   e->range = SourceRange::cover(l->range, r->range);
+  e->ops.reserve(2);  // one allocation, not one per push
   e->ops.push_back(std::move(l));
   e->ops.push_back(std::move(r));
   return e;
@@ -80,6 +81,7 @@ ExprPtr Parser::parseBinderExpr(ExprKind k, ast::QuantKind q) {
   if (!expect(TK::At, [&] { return fmt::format("'@' before the body of '{}'", word); })) return nullptr;
   auto body = parseExpr();
   if (!body) return nullptr;
+  e->ops.reserve(2);  // one allocation, not one per push
   e->ops.push_back(std::move(such));
   e->ops.push_back(std::move(body));
   e->range = rangeFrom(begin);
@@ -231,6 +233,7 @@ ExprPtr Parser::parseIfExpr() {
     return nullptr;
   auto b = parseExpr();
   if (!b || !expect(TK::KwEnd, "'end' to close the 'if' expression")) return nullptr;
+  e->ops.reserve(3);  // one allocation, not one per push
   e->ops.push_back(std::move(cond));
   e->ops.push_back(std::move(a));
   e->ops.push_back(std::move(b));
@@ -509,6 +512,7 @@ ExprPtr Parser::parseParenOrInterval() {
     } else if (!expect(TK::RBrack, "')' or ']' to close the interval (write '(| a, b |)' for a tuple)")) {
       return nullptr;
     }
+    e->ops.reserve(2);  // one allocation, not one per push
     e->ops.push_back(std::move(first));
     e->ops.push_back(std::move(second));
     e->range = rangeFrom(begin);
@@ -535,6 +539,7 @@ ExprPtr Parser::parseBracketInterval() {
   } else if (!expect(TK::RBrack, "']' or ')' to close the interval")) {
     return nullptr;
   }
+  e->ops.reserve(2);  // one allocation, not one per push
   e->ops.push_back(std::move(first));
   e->ops.push_back(std::move(second));
   e->range = rangeFrom(begin);
@@ -563,6 +568,7 @@ ExprPtr Parser::parseSetLike() {
       if (!body) return nullptr;
     }
     if (!expect(TK::RBrace, "'}' to close the set comprehension")) return nullptr;
+    e->ops.reserve(2);  // one allocation, not one per push
     e->ops.push_back(std::move(such));
     e->ops.push_back(std::move(body));
     e->range = rangeFrom(begin);
@@ -574,6 +580,7 @@ ExprPtr Parser::parseSetLike() {
     auto last = parseExpr();
     if (!last || !expect(TK::RBrace, "'}' to close the range set")) return nullptr;
     auto e = makeExpr(ExprKind::SetRange, begin);
+    e->ops.reserve(2);  // one allocation, not one per push
     e->ops.push_back(std::move(first));
     e->ops.push_back(std::move(last));
     e->range = rangeFrom(begin);

@@ -124,6 +124,7 @@ class Parser {
   // ---- names (parser_core.cpp)
   bool atName() const { return at(TK::Ident); }
   ast::Name takeName();  // current token must be an identifier
+  void takeNameInto(ast::Name& out);  // the same, filling `out` in place
   bool parseName(ast::Name& out, const LazyText& what);
   bool parseQualifiedName(ast::QualifiedName& out, const LazyText& what, bool allowWildcard = false);
 

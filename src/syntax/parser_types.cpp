@@ -22,6 +22,7 @@ ast::TypeExprPtr Parser::parseType() {
   auto right = parseType();
   if (!right) return nullptr;
   auto t = makeType(ast::TypeExprKind::Relation);
+  t->args.reserve(2);  // one allocation, not one per push
   t->args.push_back(std::move(left));
   t->args.push_back(std::move(right));
   t->range = rangeFrom(begin);
@@ -38,6 +39,7 @@ ast::TypeExprPtr Parser::parseFunType() {
   auto right = parseFunType();
   if (!right) return nullptr;
   auto t = makeType(ast::TypeExprKind::Function);
+  t->args.reserve(2);  // one allocation, not one per push
   t->args.push_back(std::move(left));
   t->args.push_back(std::move(right));
   t->range = rangeFrom(begin);
