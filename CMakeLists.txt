@@ -40,6 +40,7 @@ endfunction()
 
 add_subdirectory(src/syntax)
 add_subdirectory(src/sema)
+add_subdirectory(src/csp)
 add_subdirectory(src/check)
 add_subdirectory(src/cli)
 

@@ -1,0 +1,1 @@
+rc_library(csp DEPS rc_syntax)
