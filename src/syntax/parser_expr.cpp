@@ -102,50 +102,23 @@ bool Parser::parseBinders(std::vector<ast::Binder>& out, const LazyText& what) {
   return true;
 }
 
-ExprPtr Parser::parseIff() {
-  auto l = parseImplies();
-  while (l && at(TK::KwIff)) {
+// One left-associative binary level: `next (op next)*`.
+ExprPtr Parser::parseLeftAssoc(ExprPtr (Parser::*next)(), TK token, ast::BinaryOp op) {
+  auto l = (this->*next)();
+  while (l && at(token)) {
     advance();
-    auto r = parseImplies();
+    auto r = (this->*next)();
     if (!r) return nullptr;
-    l = makeBinary(ast::BinaryOp::Iff, std::move(l), std::move(r));
+    l = makeBinary(op, std::move(l), std::move(r));
   }
   return l;
 }
 
+ExprPtr Parser::parseIff() { return parseLeftAssoc(&Parser::parseImplies, TK::KwIff, ast::BinaryOp::Iff); }
 // `=>` is left-associative in the RoboChart grammar.
-ExprPtr Parser::parseImplies() {
-  auto l = parseOr();
-  while (l && at(TK::Implies)) {
-    advance();
-    auto r = parseOr();
-    if (!r) return nullptr;
-    l = makeBinary(ast::BinaryOp::Implies, std::move(l), std::move(r));
-  }
-  return l;
-}
-
-ExprPtr Parser::parseOr() {
-  auto l = parseAnd();
-  while (l && at(TK::Or)) {
-    advance();
-    auto r = parseAnd();
-    if (!r) return nullptr;
-    l = makeBinary(ast::BinaryOp::Or, std::move(l), std::move(r));
-  }
-  return l;
-}
-
-ExprPtr Parser::parseAnd() {
-  auto l = parseNot();
-  while (l && at(TK::And)) {
-    advance();
-    auto r = parseNot();
-    if (!r) return nullptr;
-    l = makeBinary(ast::BinaryOp::And, std::move(l), std::move(r));
-  }
-  return l;
-}
+ExprPtr Parser::parseImplies() { return parseLeftAssoc(&Parser::parseOr, TK::Implies, ast::BinaryOp::Implies); }
+ExprPtr Parser::parseOr() { return parseLeftAssoc(&Parser::parseAnd, TK::Or, ast::BinaryOp::Or); }
+ExprPtr Parser::parseAnd() { return parseLeftAssoc(&Parser::parseNot, TK::And, ast::BinaryOp::And); }
 
 // `not` binds looser than comparisons: `not x == 1` is `not (x == 1)`. A quantifier is also
 // accepted here (an extension: it cannot be ambiguous since its body extends to the right).

@@ -136,6 +136,7 @@ class Parser {
 
   // ---- expressions (parser_expr.cpp)
   ast::ExprPtr parseExpr();
+  ast::ExprPtr parseLeftAssoc(ast::ExprPtr (Parser::*next)(), TK token, ast::BinaryOp op);
   ast::ExprPtr parseIff();
   ast::ExprPtr parseImplies();
   ast::ExprPtr parseOr();
