@@ -11,6 +11,9 @@ using Action = std::function<int()>;
 
 void addCheckCommand(CLI::App& app, Action& run);
 void addFormatCommand(CLI::App& app, Action& run);
+void addVerifyCommand(CLI::App& app, Action& run);
+void addExploreCommand(CLI::App& app, Action& run);
+void addAnimateCommand(CLI::App& app, Action& run);
 
 // Exit statuses shared by the commands (decisions.md §2).
 inline constexpr int kExitOk = 0;

@@ -1,0 +1,82 @@
+// The value domain the semantics engine computes in (decisions.md §8, semantics.md §3).
+//
+// Finite: RoboTool's instantiation — nat/int/real are integer ranges, arithmetic saturates by
+// refusing to move (`Plus(a, b, T)` is a+b when that lies in T, else a), sequences have at most
+// `seqMaxLength` elements, every type has an enumerable carrier (inputs offer each value).
+// Concrete: unbounded-ish integers (int64, overflow is an evaluation error), doubles for real,
+// no saturation; carriers of infinite types are not enumerable (replay supplies the values).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sema/model.h"
+#include "semantics/value.h"
+
+namespace rc::semantics {
+
+enum class DomainKind { Finite, Concrete };
+
+// Ranges are inclusive.
+struct Bounds {
+  std::int64_t natMin = 0, natMax = 2;
+  std::int64_t intMin = -2, intMax = 2;
+  std::int64_t realMin = -2, realMax = 2;
+  std::int64_t clockMax = 10;       // core_clock_type = {0..clockMax}
+  std::size_t seqMaxLength = 2;     // LSeq(T, 2); strings likewise over `chars`
+  std::size_t givenTypeSize = 2;    // carrier size of a given type `type T` (RoboTool: 2? see .cpp)
+};
+
+// Why an operation gave no value.
+enum class EvalStatus {
+  Ok,
+  Blocked,  // a partial function outside its precondition: the statement becomes STOP (§3)
+  Error,    // unsupported construct or a value outside what the domain can represent
+};
+
+class ValueDomain {
+ public:
+  ValueDomain(DomainKind kind, Bounds bounds, const sema::Model& model);
+
+  DomainKind kind() const { return kind_; }
+  const Bounds& bounds() const { return bounds_; }
+  const sema::Model& model() const { return model_; }
+
+  // Saturating (finite) or plain (concrete) arithmetic; `type` is the static type of the
+  // result expression (nat, int or real) and picks the range. Division by zero divides by 1
+  // (RoboTool); in the concrete domain it is an Error.
+  EvalStatus plus(const Value& a, const Value& b, const sema::Type* type, Value& out) const;
+  EvalStatus minus(const Value& a, const Value& b, const sema::Type* type, Value& out) const;
+  EvalStatus mult(const Value& a, const Value& b, const sema::Type* type, Value& out) const;
+  EvalStatus div(const Value& a, const Value& b, const sema::Type* type, Value& out) const;
+  EvalStatus mod(const Value& a, const Value& b, const sema::Type* type, Value& out) const;
+  EvalStatus neg(const Value& a, const sema::Type* type, Value& out) const;
+
+  // The default initial value of a variable of `type` (0, true, empty, first literal,
+  // field-wise for records; semantics.md §3).
+  Value defaultValue(const sema::Type* type) const;
+
+  // Does `v` lie in the finite carrier of `type`? (Always true in the concrete domain for
+  // well-typed values.) Used to check an assignment's value against a nat variable etc.
+  bool contains(const sema::Type* type, const Value& v) const;
+
+  // Every value of `type` in a fixed order (finite domain only), cached; null with a message in
+  // `error` when the carrier is infinite (concrete domain) or larger than `limit` values.
+  const std::vector<Value>* carrier(const sema::Type* type, std::string* error,
+                                    std::size_t limit = 1u << 16) const;
+  // Position of `v` in carrier(type) (for event numbering), or -1.
+  std::int64_t indexInCarrier(const sema::Type* type, const Value& v) const;
+
+ private:
+  DomainKind kind_;
+  Bounds bounds_;
+  const sema::Model& model_;
+  struct Cache;
+  std::shared_ptr<Cache> cache_;
+};
+
+}  // namespace rc::semantics

@@ -1,0 +1,77 @@
+// Finite instantiation (decisions.md §4): the type bounds, the values of constants and the
+// bodies of uninterpreted functions for one check, gathered from — later overriding earlier —
+//   1. defaults (core_nat = {0..2} ∪ the range of integer literals of the model, …, constants 0,
+//      functions return their result type's default),
+//   2. an `instantiations.csp` in the project (root, `csp-gen/`, or `csp-gen/timed/` for timed),
+//   3. the csp blocks of the assertion file being checked (timed / untimed / both),
+//   4. the `with constant … set to …` clauses of the assertion,
+//   5. `--set NAME=VALUE` from the command line.
+// A constant declared with an initialiser in the model takes that value at level 1.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sema/model.h"
+#include "semantics/domain.h"
+#include "semantics/value.h"
+#include "syntax/diagnostics.h"
+
+namespace rc::semantics {
+
+struct InstantiationRequest {
+  DomainKind domain = DomainKind::Finite;
+  bool timed = false;
+  // The csp blocks of this file apply (level 3); null: none.
+  const ast::File* assertionsFile = nullptr;
+  // The assertion's `with` clauses (level 4); null: none.
+  const std::vector<ast::WithParam>* with = nullptr;
+  // `--set NAME=VALUE` pairs in command-line order (level 5). NAME: `core_nat`-style, a
+  // constant's qualified name or a unique suffix of it, or RoboTool's `const_…` form. VALUE is
+  // a CSPM expression (`{0..3}`, `2`, `true`).
+  std::vector<std::pair<std::string, std::string>> sets;
+  // Project root folders searched for instantiations.csp (level 2).
+  std::vector<std::string> roots;
+};
+
+class Instantiation {
+ public:
+  ~Instantiation();
+  const ValueDomain& domain() const { return *domain_; }
+  const Bounds& bounds() const { return domain_->bounds(); }
+  const sema::Model& model() const { return domain_->model(); }
+
+  // The value of a constant (a VarDecl with isConst), after every source.
+  Value constant(const ast::Decl* constDecl) const;
+
+  // Calls a user function (ast::FunctionDecl) on argument values: its body from CSP (levels
+  // 2–3) or the default value of its result type. Blocked/Error with `message`.
+  EvalStatus callFunction(const ast::FunctionDecl* function, const std::vector<Value>& args,
+                          Value& out, std::string* message) const;
+
+  // Where each bound and constant came from, for `verify --verbose` and messages
+  // ("core_nat = {0..3} from tests.assertions:4:3").
+  std::vector<std::string> describe() const;
+
+ private:
+  friend std::unique_ptr<Instantiation> instantiate(const sema::Model&,
+                                                    const InstantiationRequest&,
+                                                    DiagnosticEngine&);
+  Instantiation() = default;
+  std::unique_ptr<ValueDomain> domain_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Builds the instantiation; problems (a bad --set, a csp block that does not evaluate, a
+// constant value of the wrong type) are diagnostics with file:line:col; the result is null
+// only when an error makes checking impossible.
+std::unique_ptr<Instantiation> instantiate(const sema::Model& model,
+                                           const InstantiationRequest& request,
+                                           DiagnosticEngine& diags);
+
+}  // namespace rc::semantics

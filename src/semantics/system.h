@@ -1,0 +1,68 @@
+// The RoboChart semantics as a TransitionSystem (semantics.md §2–§9): a state machine, an
+// operation definition, a controller or a module of a checked Model, untimed or timed
+// (tock-CSP with maximal progress), explored on the fly over compact byte-string states.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "check/transition_system.h"
+#include "sema/model.h"
+#include "semantics/instantiation.h"
+#include "syntax/diagnostics.h"
+
+namespace rc::semantics {
+
+struct SystemOptions {
+  bool timed = false;
+  // Track `clock C is initialised` for this clock (decisions.md §5): the system then records,
+  // per state, whether C has been reset and whether since(C) was read before any reset.
+  const ast::Decl* observedClock = nullptr;
+};
+
+// The configuration of one machine (or operation frame) in a state, for counter-examples,
+// `explore` and `animate`.
+struct MachineConfiguration {
+  std::string name;                         // `pkg::Ctrl::stm` (instance path)
+  std::vector<std::string> activeStates;    // outermost first: `s0`, `s0::s1`
+  std::string activity;                     // "idle", "entry of s1", "exit of s0", "action of t2", "terminated", …
+  std::vector<std::pair<std::string, std::string>> variables;  // name, value (source spelling)
+  std::vector<std::pair<std::string, std::string>> clocks;     // name, value
+};
+
+class RoboChartSystem : public check::TransitionSystem {
+ public:
+  // Machines in a fixed order, then buffers (as "buffer NAME" with one variable).
+  virtual std::vector<MachineConfiguration> configuration(std::string_view state) const = 0;
+
+  // Is the state (a StateDecl / FinalDecl of some machine of this system) entered in `state`?
+  // "S is reachable in M" holds iff some reachable state satisfies this.
+  virtual bool isEntered(std::string_view state, const ast::Decl* node) const = 0;
+
+  // With SystemOptions::observedClock: has the clock been reset on the way to `state`, and has
+  // since(C) been evaluated before any reset?
+  virtual bool clockResetSeen(std::string_view state) const = 0;
+  virtual bool clockReadBeforeReset(std::string_view state) const = 0;
+
+  // The first evaluation error met while generating successors (an unsupported construct, a
+  // value the domain cannot hold): a check that met one must report `error`, not a verdict.
+  virtual const std::optional<std::string>& runtimeError() const = 0;
+
+  // The element this system is the semantics of, and its RoboTool name (`pkg::Stm`).
+  virtual const ast::Decl& element() const = 0;
+  virtual const std::string& elementName() const = 0;
+};
+
+// Builds the semantics of `element`: a StateMachineDecl, OperationDecl, ControllerDecl,
+// ModuleDecl, or a ReferenceDecl naming one (e.g. `C1::st`). Null with a diagnostic when the
+// element cannot be compiled (not a behavioural element, a construct outside the supported
+// language, a carrier too large to enumerate); the message says what and where.
+std::unique_ptr<RoboChartSystem> buildSystem(const sema::Model& model, const ast::Decl& element,
+                                             const Instantiation& instantiation,
+                                             const SystemOptions& options,
+                                             DiagnosticEngine& diags);
+
+}  // namespace rc::semantics
