@@ -1,13 +1,366 @@
-// TEMPORARY placeholder until the engine lands (integrator replaces this file).
+// The RoboChart semantics as an on-the-fly TransitionSystem: machine instances run by the
+// MachineStepper, composed by the bindings of system_build (hidden synchronisation, one-place
+// overwriting buffers, visible channels), with termination synchronised across instances and,
+// in the timed semantics, `tock` only when no internal step is possible anywhere (maximal
+// progress, semantics.md §6.1 and §9).
 #include "semantics/system.h"
+
+#include <algorithm>
+
+#include "semantics/machine_step.h"
+#include "semantics/system_build.h"
 
 namespace rc::semantics {
 
-std::unique_ptr<RoboChartSystem> buildSystem(const sema::Model&, const ast::Decl& element,
-                                             const Instantiation&, const SystemOptions&,
-                                             DiagnosticEngine& diags) {
-  diags.error("SEM0", element.range, "the semantics engine is not built yet");
-  return nullptr;
+namespace {
+
+constexpr char kTerminatedState[] = "\xFF";
+
+class System final : public RoboChartSystem {
+ public:
+  System(const ast::Decl& element, std::unique_ptr<Structure> s, const Instantiation& inst,
+         const SystemOptions& options)
+      : element_(element), s_(std::move(s)), inst_(inst), options_(options),
+        stepper_(makeSetup()) {
+    layout_.defs = &s_->defs;
+    for (const auto& in : s_->instances) layout_.baseDefs.push_back(in.def);
+    for (const auto* v : s_->shared) layout_.sharedTypes.push_back(inst.model().typeOf(*v));
+    layout_.bufferTypes = s_->bufferTypes;
+    layout_.concreteReals = inst.domain().kind() == DomainKind::Concrete;
+    layout_.trackClock = options.observedClock != nullptr;
+    buildNames();
+    bindingCache_.resize(s_->instances.size());
+  }
+
+  std::size_t eventCount() const override { return names_.size(); }
+  std::string_view eventName(check::EventId e) const override { return names_[e]; }
+  std::optional<check::EventId> tockEvent() const override {
+    if (s_->tockChannel == kNone) return std::nullopt;
+    return s_->channels[s_->tockChannel].base;
+  }
+  std::size_t stateWidth() const override { return 0; }
+
+  void initialState(std::string& out) override {
+    Config c;
+    c.instances.resize(s_->instances.size());
+    c.shared.resize(s_->shared.size());
+    for (std::size_t i = 0; i < s_->shared.size(); ++i) {
+      c.shared[i] = inst_.domain().defaultValue(layout_.sharedTypes[i]);
+    }
+    // Shared variables take their initialisers (evaluated without a machine in scope).
+    c.buffers.resize(s_->bufferTypes.size());
+    for (std::size_t i = 0; i < s_->instances.size(); ++i)
+      stepper_.start(c, static_cast<int>(i), s_->instances[i].def, {});
+    encodeConfig(c, layout_, out);
+  }
+
+  void forEachSuccessor(std::string_view state, check::SuccessorCallback callback) override;
+
+  std::string describeState(std::string_view state) const override;
+  std::vector<MachineConfiguration> configuration(std::string_view state) const override;
+  bool isEntered(std::string_view state, const ast::Decl* node) const override;
+  bool clockResetSeen(std::string_view state) const override {
+    if (state == kTerminatedState) return false;
+    Config c = decode(state);
+    return c.clockResetSeen;
+  }
+  bool clockReadBeforeReset(std::string_view state) const override {
+    if (state == kTerminatedState) return false;
+    Config c = decode(state);
+    return c.clockReadBeforeReset;
+  }
+  const std::optional<std::string>& runtimeError() const override { return stepper_.error(); }
+  const ast::Decl& element() const override { return element_; }
+  const std::string& elementName() const override { return s_->elementName; }
+
+ private:
+  struct Pending {
+    LocalMove move;
+    Config next;
+  };
+
+  StepperSetup makeSetup() {
+    StepperSetup setup;
+    setup.defs = &s_->defs;
+    setup.instantiation = &inst_;
+    setup.timed = options_.timed;
+    setup.sharedSlots = s_->sharedSlots;
+    setup.observedClock = options_.observedClock;
+    return setup;
+  }
+
+  Config decode(std::string_view state) const {
+    Config c;
+    decodeConfig(state, layout_, c);
+    return c;
+  }
+
+  void buildNames();
+  std::uint32_t eventId(int channel, bool out, const Value& v) const;
+  const std::vector<Binding>* bindingsOf(int instance, const LocalMove& m);
+  int callChannel(int instance, const LocalMove& m);
+
+  const ast::Decl& element_;
+  std::unique_ptr<Structure> s_;
+  const Instantiation& inst_;
+  SystemOptions options_;
+  MachineStepper stepper_;
+  Layout layout_;
+  std::vector<std::string> names_;
+  // (instance, def, event index) → bindings, resolved by name once.
+  std::vector<std::map<std::pair<int, int>, const std::vector<Binding>*>> bindingCache_;
+  std::string scratch_;
+};
+
+void System::buildNames() {
+  names_.clear();
+  for (const Channel& c : s_->channels) {
+    std::vector<const std::vector<Value>*> carriers;
+    for (const sema::Type* t : c.components) carriers.push_back(inst_.domain().carrier(t, nullptr));
+    std::size_t perDirection = 1;
+    for (auto r : c.radix) perDirection *= std::max<std::size_t>(r, 1);
+    for (int dir = 0; dir < (c.directional ? 2 : 1); ++dir)
+      for (std::size_t k = 0; k < perDirection; ++k) {
+        std::string name = c.name;
+        if (c.directional) name += dir == 0 ? ".in" : ".out";
+        std::size_t rest = k;
+        std::vector<std::size_t> digits(c.radix.size());
+        for (std::size_t i = c.radix.size(); i-- > 0;) {
+          digits[i] = rest % std::max<std::size_t>(c.radix[i], 1);
+          rest /= std::max<std::size_t>(c.radix[i], 1);
+        }
+        for (std::size_t i = 0; i < digits.size(); ++i)
+          if (carriers[i] && digits[i] < carriers[i]->size()) {
+            name += '.';
+            name += toEventString((*carriers[i])[digits[i]], inst_.model());
+          }
+        names_.push_back(std::move(name));
+      }
+  }
+}
+
+std::uint32_t System::eventId(int channel, bool out, const Value& v) const {
+  const Channel& c = s_->channels[channel];
+  std::size_t perDirection = 1;
+  for (auto r : c.radix) perDirection *= std::max<std::size_t>(r, 1);
+  std::size_t index = 0;
+  if (c.components.size() == 1) {
+    // Calls carry their arguments as a tuple; a one-argument call is its argument.
+    const Value& single = v.kind == ValueKind::Tuple && v.elems.size() == 1 ? v.elems[0] : v;
+    std::int64_t i = inst_.domain().indexInCarrier(c.components[0], single);
+    if (i < 0) return UINT32_MAX;
+    index = static_cast<std::size_t>(i);
+  } else if (c.components.size() > 1) {
+    if (v.kind != ValueKind::Tuple || v.elems.size() != c.components.size()) return UINT32_MAX;
+    for (std::size_t k = 0; k < c.components.size(); ++k) {
+      std::int64_t i = inst_.domain().indexInCarrier(c.components[k], v.elems[k]);
+      if (i < 0) return UINT32_MAX;
+      index = index * c.radix[k] + static_cast<std::size_t>(i);
+    }
+  }
+  return c.base + static_cast<std::uint32_t>((c.directional && out ? perDirection : 0) + index);
+}
+
+const std::vector<Binding>* System::bindingsOf(int instance, const LocalMove& m) {
+  auto key = std::make_pair(m.def, m.index);
+  auto& cache = bindingCache_[instance];
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  const std::string& name = s_->defs[m.def]->events[m.index].name;
+  const auto& events = s_->instances[instance].events;
+  auto it = events.find(name);
+  const std::vector<Binding>* result = it == events.end() ? nullptr : &it->second;
+  cache[key] = result;
+  return result;
+}
+
+int System::callChannel(int instance, const LocalMove& m) {
+  const std::string& name = s_->defs[m.def]->calls[m.index].name;
+  auto it = s_->instances[instance].calls.find(name);
+  return it == s_->instances[instance].calls.end() ? kNone : it->second;
+}
+
+void System::forEachSuccessor(std::string_view state, check::SuccessorCallback callback) {
+  if (state == kTerminatedState) return;
+  Config c = decode(state);
+  const int n = static_cast<int>(s_->instances.size());
+  std::vector<std::vector<Pending>> moves(n);
+  for (int i = 0; i < n; ++i)
+    stepper_.moves(c, i, [&](const LocalMove& m, Config& next) { moves[i].push_back({m, next}); });
+
+  bool internal = false;
+  auto emit = [&](check::Label label, const Config& next) {
+    if (label == check::kTau) internal = true;
+    encodeConfig(next, layout_, scratch_);
+    callback(label, scratch_);
+  };
+  // The state of instance `i` from `from`, everything else from `into` (shared variables a
+  // move changed are taken from it too).
+  auto merge = [&](Config& into, const Config& from, int i) {
+    into.instances[i] = from.instances[i];
+    for (std::size_t k = 0; k < into.shared.size(); ++k)
+      if (from.shared[k] != c.shared[k]) into.shared[k] = from.shared[k];
+    into.clockResetSeen = into.clockResetSeen || from.clockResetSeen;
+    into.clockReadBeforeReset = into.clockReadBeforeReset || from.clockReadBeforeReset;
+  };
+
+  int terminating = 0;
+  for (int i = 0; i < n; ++i) {
+    for (const Pending& p : moves[i]) {
+      const LocalMove& m = p.move;
+      switch (m.kind) {
+        case MoveKind::Tau:
+          emit(check::kTau, p.next);
+          break;
+        case MoveKind::Terminate:
+          break;
+        case MoveKind::Call: {
+          int ch = callChannel(i, m);
+          if (ch == kNone) {
+            emit(check::kTau, p.next);
+            break;
+          }
+          std::uint32_t id = eventId(ch, false, m.value);
+          if (id != UINT32_MAX) emit(id, p.next);
+          break;
+        }
+        case MoveKind::Event: {
+          const auto* bindings = bindingsOf(i, m);
+          if (!bindings || bindings->empty()) {  // unconnected: the machine does it alone
+            emit(check::kTau, p.next);
+            break;
+          }
+          for (const Binding& b : *bindings) {
+            switch (b.kind) {
+              case Binding::Kind::Visible: {
+                std::uint32_t id = eventId(b.channel, m.out, m.value);
+                if (id != UINT32_MAX) emit(id, p.next);
+                break;
+              }
+              case Binding::Kind::Hidden:
+                emit(check::kTau, p.next);
+                break;
+              case Binding::Kind::Sync: {
+                if (b.peer <= i && b.peer != i) break;  // each pair once, from the lower instance
+                for (const Pending& q : moves[b.peer]) {
+                  if (q.move.kind != MoveKind::Event || q.move.out == m.out || q.move.value != m.value) continue;
+                  if (s_->defs[q.move.def]->events[q.move.index].name != b.peerEvent) continue;
+                  Config next = p.next;
+                  merge(next, q.next, b.peer);
+                  emit(check::kTau, next);
+                }
+                break;
+              }
+              case Binding::Kind::AsyncSend: {
+                if (!m.out) break;
+                Config next = p.next;
+                next.buffers[b.buffer] = m.value;  // one place, overwriting
+                emit(check::kTau, next);
+                break;
+              }
+              case Binding::Kind::AsyncReceive: {
+                if (m.out || !c.buffers[b.buffer] || *c.buffers[b.buffer] != m.value) break;
+                Config next = p.next;
+                next.buffers[b.buffer].reset();
+                emit(check::kTau, next);
+                break;
+              }
+            }
+          }
+          break;
+        }
+      }
+    }
+    for (const Pending& p : moves[i])
+      if (p.move.kind == MoveKind::Terminate) {
+        ++terminating;
+        break;
+      }
+  }
+
+  // Termination: every instance synchronises on `terminate` (semantics.md §4.6).
+  if (n > 0 && terminating == n) {
+    Config next = c;
+    for (int i = 0; i < n; ++i)
+      for (const Pending& p : moves[i])
+        if (p.move.kind == MoveKind::Terminate) {
+          merge(next, p.next, i);
+          break;
+        }
+    if (s_->terminateChannel != kNone) emit(s_->channels[s_->terminateChannel].base, next);
+    else emit(check::kTau, next);
+  }
+
+  bool allDone = n > 0;
+  for (int i = 0; i < n; ++i) allDone = allDone && c.instances[i].size() == 1 && c.instances[i][0].mode == Mode::Done;
+  if (allDone) {
+    callback(check::kTick, kTerminatedState);
+    return;
+  }
+
+  if (options_.timed && !internal) {
+    bool can = true;
+    for (int i = 0; i < n && can; ++i) can = stepper_.canTock(c, i);
+    if (can) {
+      Config next = c;
+      for (int i = 0; i < n; ++i) stepper_.tock(next, i);
+      encodeConfig(next, layout_, scratch_);
+      callback(s_->channels[s_->tockChannel].base, scratch_);
+    }
+  }
+}
+
+std::vector<MachineConfiguration> System::configuration(std::string_view state) const {
+  std::vector<MachineConfiguration> out;
+  if (state == kTerminatedState) {
+    MachineConfiguration mc;
+    mc.name = s_->elementName;
+    mc.activity = "terminated (✓)";
+    out.push_back(mc);
+    return out;
+  }
+  Config c = decode(state);
+  for (std::size_t i = 0; i < s_->instances.size(); ++i)
+    stepper_.describe(c, static_cast<int>(i), out, s_->instances[i].name);
+  for (std::size_t k = 0; k < s_->bufferNames.size(); ++k) {
+    MachineConfiguration mc;
+    mc.name = "buffer " + s_->bufferNames[k];
+    mc.activity = c.buffers[k] ? "full" : "empty";
+    if (c.buffers[k]) mc.variables.emplace_back("value", toSourceString(*c.buffers[k]));
+    out.push_back(mc);
+  }
+  return out;
+}
+
+std::string System::describeState(std::string_view state) const {
+  std::string out;
+  for (const auto& mc : configuration(state)) {
+    out += mc.name + ": ";
+    for (std::size_t i = 0; i < mc.activeStates.size(); ++i) out += (i ? " > " : "") + mc.activeStates[i];
+    if (!mc.activity.empty()) out += " [" + mc.activity + "]";
+    for (const auto& [k, v] : mc.variables) out += " " + k + "=" + v;
+    for (const auto& [k, v] : mc.clocks) out += " clock " + k + "=" + v;
+    out += "\n";
+  }
+  if (!out.empty()) out.pop_back();
+  return out;
+}
+
+bool System::isEntered(std::string_view state, const ast::Decl* node) const {
+  if (state == kTerminatedState) return false;
+  Config c = decode(state);
+  for (std::size_t i = 0; i < s_->instances.size(); ++i)
+    if (stepper_.isEntered(c, static_cast<int>(i), node)) return true;
+  return false;
+}
+
+}  // namespace
+
+std::unique_ptr<RoboChartSystem> buildSystem(const sema::Model& model, const ast::Decl& element,
+                                             const Instantiation& instantiation,
+                                             const SystemOptions& options, DiagnosticEngine& diags) {
+  auto structure = buildStructure(model, element, instantiation, options.timed, diags);
+  if (!structure) return nullptr;
+  return std::make_unique<System>(element, std::move(structure), instantiation, options);
 }
 
 }  // namespace rc::semantics

@@ -1,0 +1,135 @@
+#include "semantics/frame.h"
+
+namespace rc::semantics {
+
+namespace {
+
+void putVar(std::string& out, std::uint64_t v) {
+  while (v >= 0x80) {
+    out.push_back(static_cast<char>((v & 0x7F) | 0x80));
+    v >>= 7;
+  }
+  out.push_back(static_cast<char>(v));
+}
+void putInt(std::string& out, std::int64_t v) {
+  putVar(out, (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63));
+}
+std::uint64_t getVar(std::string_view& in) {
+  std::uint64_t v = 0;
+  int shift = 0;
+  while (!in.empty()) {
+    auto b = static_cast<unsigned char>(in.front());
+    in.remove_prefix(1);
+    v |= static_cast<std::uint64_t>(b & 0x7F) << shift;
+    if (!(b & 0x80)) break;
+    shift += 7;
+  }
+  return v;
+}
+std::int64_t getInt(std::string_view& in) {
+  std::uint64_t u = getVar(in);
+  return static_cast<std::int64_t>(u >> 1) ^ -static_cast<std::int64_t>(u & 1);
+}
+
+}  // namespace
+
+void encodeConfig(const Config& c, const Layout& layout, std::string& out) {
+  out.clear();
+  for (const auto& stack : c.instances) {
+    putVar(out, stack.size());
+    for (const Frame& f : stack) {
+      const MachineDef& def = *(*layout.defs)[f.def];
+      if (&f != &stack.front()) putVar(out, f.def);
+      putInt(out, f.leaf);
+      out.push_back(static_cast<char>(static_cast<int>(f.mode) | (f.maskPending ? 0x80 : 0)));
+      putInt(out, f.transition);
+      putInt(out, f.exiting);
+      putVar(out, f.enterDepth);
+      if (def.clockGuardBits > 0) putVar(out, f.guardMask);
+      putInt(out, f.main.pc);
+      putVar(out, f.main.wait);
+      for (const Thread& t : f.during) {
+        putInt(out, t.pc);
+        putVar(out, t.wait);
+      }
+      for (auto d : f.deadlines) putVar(out, d);
+      for (auto k : f.clocks) putVar(out, k);
+      for (auto k : f.entryClocks) putVar(out, k);
+      for (const Value& v : f.vars) encodeValue(v, out);
+      for (const Value& v : f.params) encodeValue(v, out);
+    }
+  }
+  for (const Value& v : c.shared) encodeValue(v, out);
+  for (std::size_t i = 0; i < c.buffers.size(); ++i) {
+    const auto& b = c.buffers[i];
+    out.push_back(b ? 1 : 0);
+    if (b && layout.bufferTypes[i]) encodeValue(*b, out);
+  }
+  if (layout.trackClock)
+    out.push_back(static_cast<char>((c.clockResetSeen ? 1 : 0) | (c.clockReadBeforeReset ? 2 : 0)));
+}
+
+void decodeConfig(std::string_view in, const Layout& layout, Config& c) {
+  const auto& defs = *layout.defs;
+  c.instances.resize(layout.baseDefs.size());
+  for (std::size_t inst = 0; inst < c.instances.size(); ++inst) {
+    auto& stack = c.instances[inst];
+    int base = layout.baseDefs[inst];
+    std::size_t n = getVar(in);
+    stack.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      Frame& f = stack[k];
+      f.def = k == 0 ? base : static_cast<int>(getVar(in));
+      const MachineDef& def = *defs[f.def];
+      f.leaf = static_cast<int>(getInt(in));
+      auto modeByte = static_cast<unsigned char>(in.front());
+      in.remove_prefix(1);
+      f.mode = static_cast<Mode>(modeByte & 0x7F);
+      f.maskPending = (modeByte & 0x80) != 0;
+      f.transition = static_cast<int>(getInt(in));
+      f.exiting = static_cast<int>(getInt(in));
+      f.enterDepth = static_cast<int>(getVar(in));
+      f.guardMask = def.clockGuardBits > 0 ? static_cast<std::uint32_t>(getVar(in)) : 0;
+      f.main.pc = static_cast<int>(getInt(in));
+      f.main.wait = static_cast<std::int64_t>(getVar(in));
+      f.during.resize(def.hasDuring ? def.maxDepth : 0);
+      for (Thread& t : f.during) {
+        t.pc = static_cast<int>(getInt(in));
+        t.wait = static_cast<std::int64_t>(getVar(in));
+      }
+      f.deadlines.resize(def.deadlineSlots);
+      for (auto& d : f.deadlines) d = static_cast<std::int64_t>(getVar(in));
+      f.clocks.resize(def.clocks.size());
+      for (auto& x : f.clocks) x = static_cast<std::int64_t>(getVar(in));
+      f.entryClocks.resize(def.usesSinceEntry ? def.maxDepth : 0);
+      for (auto& x : f.entryClocks) x = static_cast<std::int64_t>(getVar(in));
+      f.vars.resize(def.variables.size());
+      for (std::size_t i = 0; i < f.vars.size(); ++i)
+        f.vars[i] = decodeValue(def.variableTypes[i], in, layout.concreteReals);
+      f.params.resize(def.params.size());
+      for (std::size_t i = 0; i < f.params.size(); ++i)
+        f.params[i] = decodeValue(def.paramTypes[i], in, layout.concreteReals);
+    }
+  }
+  c.shared.resize(layout.sharedTypes.size());
+  for (std::size_t i = 0; i < c.shared.size(); ++i)
+    c.shared[i] = decodeValue(layout.sharedTypes[i], in, layout.concreteReals);
+  c.buffers.resize(layout.bufferTypes.size());
+  for (std::size_t i = 0; i < c.buffers.size(); ++i) {
+    bool full = !in.empty() && in.front() != 0;
+    in.remove_prefix(1);
+    if (full) {
+      if (layout.bufferTypes[i]) c.buffers[i] = decodeValue(layout.bufferTypes[i], in, layout.concreteReals);
+      else c.buffers[i] = Value::unit();
+    } else {
+      c.buffers[i].reset();
+    }
+  }
+  if (layout.trackClock && !in.empty()) {
+    auto b = static_cast<unsigned char>(in.front());
+    c.clockResetSeen = b & 1;
+    c.clockReadBeforeReset = b & 2;
+  }
+}
+
+}  // namespace rc::semantics

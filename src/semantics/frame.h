@@ -1,0 +1,74 @@
+// The run-time configuration of a system, decoded from a state's bytes: per machine instance a
+// stack of frames (the machine, then the operations it is running), the shared variables and
+// the asynchronous buffers. Encoding is canonical: fields that do not matter in a frame's mode
+// are always zero.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "semantics/machine_def.h"
+#include "semantics/value.h"
+
+namespace rc::semantics {
+
+enum class Mode : std::uint8_t {
+  AtPseudo,     // the leaf is an initial junction or a junction: its transitions are offered
+  Entering,     // running the entry action of the leaf (main thread)
+  Stable,       // every node of the path entered; transitions and during actions run
+  Exiting,      // running the exit action of node `exiting`, for transition `transition`
+  Action,       // running the action of `transition`
+  Terminating,  // a top-level final state was entered: `terminate` is offered
+  Done,         // terminated: ✓ follows
+};
+
+inline constexpr int kNoPc = -1;
+
+struct Thread {
+  int pc = kNoPc;          // instruction index, kNoPc: not running
+  std::int64_t wait = 0;   // remaining tocks of a wait(n) at pc
+};
+
+struct Frame {
+  int def = 0;             // index into the system's MachineDefs
+  int leaf = kNone;
+  Mode mode = Mode::AtPseudo;
+  int transition = kNone;  // Exiting / Action
+  int exiting = kNone;     // Exiting
+  int enterDepth = 0;      // Entering: depth of the first node entered by this transition
+  bool maskPending = false;  // untimed: the clock-guard choice is still to be made
+  std::uint32_t guardMask = 0;
+  Thread main;
+  std::vector<Thread> during;              // per depth, when the def has during actions
+  std::vector<std::int64_t> deadlines;     // remaining + 1; 0 = inactive
+  std::vector<std::int64_t> clocks;
+  std::vector<std::int64_t> entryClocks;   // per depth, when sinceEntry/deadlines are used
+  std::vector<Value> vars;
+  std::vector<Value> params;
+};
+
+struct Config {
+  std::vector<std::vector<Frame>> instances;  // frame stacks, bottom = the machine itself
+  std::vector<Value> shared;                  // shared variables of the system
+  std::vector<std::optional<Value>> buffers;  // asynchronous connections
+  bool clockResetSeen = false;                // SystemOptions::observedClock
+  bool clockReadBeforeReset = false;
+};
+
+// Types needed to decode values, per def and for the system's shared slots and buffers.
+struct Layout {
+  const std::vector<std::unique_ptr<MachineDef>>* defs = nullptr;
+  std::vector<int> baseDefs;  // per instance: the def of its bottom frame
+  std::vector<const sema::Type*> sharedTypes;
+  std::vector<const sema::Type*> bufferTypes;  // null: untyped event (the buffer holds a unit)
+  bool concreteReals = false;
+  bool trackClock = false;
+};
+
+void encodeConfig(const Config& c, const Layout& layout, std::string& out);
+void decodeConfig(std::string_view bytes, const Layout& layout, Config& c);
+
+}  // namespace rc::semantics

@@ -1,0 +1,921 @@
+// The step rules of one machine instance. A frame runs one thing at a time on its main thread
+// (entry, exit and transition actions, which run to completion) while the during actions of
+// entered states run on their own threads and can be interrupted by any enabled transition.
+// After every move the frame is settled: deterministic internal instructions (assignments,
+// conditionals, clock resets, the ends of actions) run at once, so that a move stops only
+// where the outside world or a choice is involved.
+#include "semantics/machine_step.h"
+
+#include <algorithm>
+
+namespace rc::semantics {
+
+using namespace ast;
+
+class MachineStepper::Env final : public Environment {
+ public:
+  Env(MachineStepper& s, Config& c, int instance) : s_(s), c_(c), instance_(instance) {}
+
+  bool lookup(const Decl* decl, Value& out) override {
+    Frame& f = c_.instances[instance_].back();
+    const MachineDef& def = s_.defOf(f);
+    if (auto it = def.variableIndex.find(decl); it != def.variableIndex.end()) {
+      out = f.vars[it->second];
+      return true;
+    }
+    if (auto it = def.paramIndex.find(decl); it != def.paramIndex.end()) {
+      out = f.params[it->second];
+      return true;
+    }
+    if (auto it = s_.setup_.sharedSlots.find(decl); it != s_.setup_.sharedSlots.end()) {
+      out = c_.shared[it->second];
+      return true;
+    }
+    if (const auto* v = as<VarDecl>(decl); v && v->isConst) {
+      out = s_.setup_.instantiation->constant(decl);
+      return true;
+    }
+    return false;
+  }
+  std::int64_t since(const Decl* clock) override {
+    Frame& f = c_.instances[instance_].back();
+    const MachineDef& def = s_.defOf(f);
+    if (clock == s_.setup_.observedClock && !c_.clockResetSeen) s_.readBeforeReset_ = true;
+    if (!s_.setup_.timed) return 0;
+    auto it = def.clockIndex.find(clock);
+    return it == def.clockIndex.end() ? 0 : f.clocks[it->second];
+  }
+  std::int64_t sinceEntry(const Decl* state) override {
+    if (!s_.setup_.timed) return 0;
+    Frame& f = c_.instances[instance_].back();
+    const MachineDef& def = s_.defOf(f);
+    auto it = def.nodeIndex.find(state);
+    if (it == def.nodeIndex.end() || f.entryClocks.empty()) return 0;
+    return f.entryClocks[def.nodes[it->second].depth];
+  }
+
+ private:
+  MachineStepper& s_;
+  Config& c_;
+  int instance_;
+};
+
+MachineStepper::MachineStepper(StepperSetup setup)
+    : setup_(std::move(setup)), evaluator_(*setup_.instantiation) {}
+
+void MachineStepper::fail(const std::string& message, SourceRange range) {
+  if (error_) return;
+  const sema::Model& m = setup_.instantiation->model();
+  std::string where;
+  if (m.sources && range.file != kNoFile) {
+    auto lc = m.sources->lineCol(range.file, range.begin);
+    where = std::string(m.sources->path(range.file)) + ":" + std::to_string(lc.line) + ":" +
+            std::to_string(lc.column) + ": ";
+  }
+  error_ = where + message;
+}
+
+bool MachineStepper::eval(Config& c, int instance, const Expr& e, Value& out, EvalStatus* status) {
+  Env env(*this, c, instance);
+  readBeforeReset_ = false;
+  EvalStatus st = evaluator_.evaluate(e, env, out);
+  if (readBeforeReset_) c.clockReadBeforeReset = true;
+  if (status) *status = st;
+  if (st == EvalStatus::Error) {
+    fail(evaluator_.message(), evaluator_.range().file != kNoFile ? evaluator_.range() : e.range);
+    return false;
+  }
+  return st == EvalStatus::Ok;
+}
+
+const std::vector<Value>* MachineStepper::carrierOf(const sema::Type* t, SourceRange where) {
+  std::string err;
+  const auto* values = setup_.instantiation->domain().carrier(t, &err);
+  if (!values) fail("cannot enumerate the values of " + sema::typeToString(t) + ": " + err, where);
+  return values;
+}
+
+std::vector<int> MachineStepper::pathOf(const Frame& f) const {
+  std::vector<int> path;
+  const MachineDef& def = defOf(f);
+  for (int n = f.leaf; n != kNone; n = def.nodes[n].parent) path.push_back(n);
+  return path;
+}
+
+// --- starting and settling ------------------------------------------------------------------
+
+void MachineStepper::start(Config& c, int instance, int def, std::vector<Value> params) {
+  const MachineDef& d = *(*setup_.defs)[def];
+  Frame f;
+  f.def = def;
+  f.leaf = d.topInitial;
+  f.mode = Mode::AtPseudo;
+  f.enterDepth = 0;
+  f.during.assign(d.hasDuring ? d.maxDepth : 0, Thread{});
+  f.deadlines.assign(d.deadlineSlots, 0);
+  f.clocks.assign(d.clocks.size(), 0);
+  f.entryClocks.assign(d.usesSinceEntry ? d.maxDepth : 0, 0);
+  f.vars.resize(d.variables.size());
+  for (std::size_t i = 0; i < d.variables.size(); ++i)
+    f.vars[i] = setup_.instantiation->domain().defaultValue(d.variableTypes[i]);
+  f.params = std::move(params);
+  for (std::size_t i = f.params.size(); i < d.params.size(); ++i)
+    f.params.push_back(setup_.instantiation->domain().defaultValue(d.paramTypes[i]));
+  f.params.resize(d.params.size());
+  c.instances[instance].push_back(std::move(f));
+  // Initialisers run in declaration order when the machine starts.
+  for (std::size_t i = 0; i < d.variables.size(); ++i)
+    if (d.variables[i]->init) {
+      Value v;
+      if (eval(c, instance, *d.variables[i]->init, v)) top(c, instance).vars[i] = v;
+    }
+  settle(c, instance);
+}
+
+void MachineStepper::becomeStable(Frame& f) {
+  const MachineDef& def = defOf(f);
+  f.mode = Mode::Stable;
+  f.main = Thread{};
+  f.transition = kNone;
+  f.exiting = kNone;
+  if (def.hasDuring) {
+    std::vector<int> path = pathOf(f);
+    for (int n : path) {
+      int depth = def.nodes[n].depth;
+      if (depth >= f.enterDepth) f.during[depth] = Thread{def.nodes[n].during, 0};
+    }
+  }
+  f.enterDepth = 0;
+  if (!setup_.timed && def.clockGuardBits > 0) {
+    for (int n : pathOf(f))
+      for (int t : def.nodes[n].outgoing)
+        if (def.transitions[t].clockCondition) f.maskPending = true;
+  }
+}
+
+void MachineStepper::enterTarget(Config& c, int instance, int transition) {
+  Frame& f = top(c, instance);
+  const MachineDef& def = defOf(f);
+  const Transition& t = def.transitions[transition];
+  f.leaf = t.target;
+  f.transition = kNone;
+  f.exiting = kNone;
+  f.main = Thread{};
+  const Node& n = def.nodes[t.target];
+  switch (n.kind) {
+    case NodeKind::Junction:
+    case NodeKind::Initial:
+      f.mode = Mode::AtPseudo;
+      if (!setup_.timed && def.clockGuardBits > 0)
+        for (int u : n.outgoing)
+          if (def.transitions[u].clockCondition) f.maskPending = true;
+      break;
+    case NodeKind::State:
+      f.mode = Mode::Entering;
+      f.main.pc = n.entry;
+      break;
+    case NodeKind::Final:
+      if (!f.entryClocks.empty()) f.entryClocks[n.depth] = 0;
+      if (n.parent == kNone) {
+        f.mode = Mode::Terminating;
+        f.enterDepth = 0;
+      } else {
+        becomeStable(f);
+      }
+      break;
+  }
+}
+
+// The code block on the main thread has finished: move to the next phase.
+void MachineStepper::blockEnd(Config& c, int instance) {
+  Frame& f = top(c, instance);
+  const MachineDef& def = defOf(f);
+  f.main = Thread{};
+  switch (f.mode) {
+    case Mode::Entering: {
+      const Node& n = def.nodes[f.leaf];
+      if (!f.entryClocks.empty()) f.entryClocks[n.depth] = 0;
+      if (!n.children.empty()) {
+        f.leaf = n.initial;
+        f.mode = Mode::AtPseudo;
+      } else {
+        becomeStable(f);
+      }
+      break;
+    }
+    case Mode::Exiting: {
+      const Transition& t = def.transitions[f.transition];
+      if (f.exiting == t.source) {
+        f.mode = Mode::Action;
+        f.exiting = kNone;
+        f.main.pc = t.action;
+      } else {
+        f.exiting = def.nodes[f.exiting].parent;
+        f.main.pc = def.nodes[f.exiting].exit;
+      }
+      break;
+    }
+    case Mode::Action:
+      enterTarget(c, instance, f.transition);
+      break;
+    default:
+      break;
+  }
+}
+
+bool MachineStepper::assignName(Config& c, int instance, const QualifiedName& name, const Value& v) {
+  const sema::Model& m = setup_.instantiation->model();
+  const Decl* d = m.target(name);
+  Frame& f = top(c, instance);
+  const MachineDef& def = defOf(f);
+  const sema::Type* type = d ? m.typeOf(*d) : nullptr;
+  if (type && !setup_.instantiation->domain().contains(type, v)) return false;  // blocks (§3)
+  if (auto it = def.variableIndex.find(d); it != def.variableIndex.end()) {
+    f.vars[it->second] = v;
+    return true;
+  }
+  if (auto it = setup_.sharedSlots.find(d); it != setup_.sharedSlots.end()) {
+    c.shared[it->second] = v;
+    return true;
+  }
+  if (auto it = def.paramIndex.find(d); it != def.paramIndex.end()) {
+    f.params[it->second] = v;
+    return true;
+  }
+  fail("'" + name.str() + "' is not a variable this machine can write", name.range);
+  return false;
+}
+
+bool MachineStepper::assign(Config& c, int instance, const LValue& lhs, const Value& v) {
+  if (lhs.selectors.empty()) return assignName(c, instance, lhs.base, v);
+  const sema::Model& m = setup_.instantiation->model();
+  Value whole;
+  Env env(*this, c, instance);
+  if (!env.lookup(m.target(lhs.base), whole)) {
+    fail("'" + lhs.base.str() + "' is not a variable this machine can write", lhs.range);
+    return false;
+  }
+  // Walk down the selectors to the element, then rebuild the value on the way back.
+  std::vector<Value*> chain{&whole};
+  for (const auto& sel : lhs.selectors) {
+    Value* cur = chain.back();
+    if (!sel.isField || cur->kind != ValueKind::Record) {
+      fail("assignment to an element of a sequence or vector is not supported by the model checker yet", sel.range);
+      return false;
+    }
+    const auto* rec = as<RecordDecl>(cur->decl);
+    int index = kNone;
+    if (rec)
+      for (std::size_t i = 0; i < rec->fields.size(); ++i)
+        if (rec->fields[i]->name.text == sel.field.text) index = static_cast<int>(i);
+    if (index == kNone || index >= static_cast<int>(cur->elems.size())) {
+      fail("record has no field '" + sel.field.text + "'", sel.range);
+      return false;
+    }
+    chain.push_back(&cur->elems[index]);
+  }
+  *chain.back() = v;
+  return assignName(c, instance, lhs.base, whole);
+}
+
+// Executes one instruction that needs nobody else; false when it cannot (blocked or an error),
+// which leaves the frame stuck there (the statement behaves as STOP).
+bool MachineStepper::execSilent(Config& c, int instance, Thread& thread, const Instr& in) {
+  Value v;
+  switch (in.op) {
+    case OpCode::Assign:
+      if (!eval(c, instance, *in.expr, v)) return false;
+      if (!assign(c, instance, *in.lhs, v)) return false;
+      ++thread.pc;
+      return true;
+    case OpCode::JumpIfFalse:
+      if (!eval(c, instance, *in.expr, v)) return false;
+      thread.pc = v.isTrue() ? thread.pc + 1 : in.target;
+      return true;
+    case OpCode::Jump:
+      thread.pc = in.target;
+      return true;
+    case OpCode::Reset: {
+      Frame& f = top(c, instance);
+      if (in.slot < static_cast<int>(f.clocks.size())) f.clocks[in.slot] = 0;
+      if (setup_.observedClock && defOf(f).clocks[in.slot] == setup_.observedClock) c.clockResetSeen = true;
+      ++thread.pc;
+      return true;
+    }
+    case OpCode::DeadlineBegin: {
+      Frame& f = top(c, instance);
+      if (setup_.timed) {
+        if (!eval(c, instance, *in.expr, v)) return false;
+        std::int64_t d = std::max<std::int64_t>(0, static_cast<std::int64_t>(v.asDouble()));
+        f.deadlines[in.slot] = d + 1;
+      }
+      ++thread.pc;
+      return true;
+    }
+    case OpCode::DeadlineEnd:
+      if (setup_.timed) top(c, instance).deadlines[in.slot] = 0;
+      ++thread.pc;
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool MachineStepper::settle(Config& c, int instance) {
+  for (int guard = 0; guard < 100000; ++guard) {
+    auto& stack = c.instances[instance];
+    Frame& f = stack.back();
+    const MachineDef& def = defOf(f);
+    switch (f.mode) {
+      case Mode::AtPseudo:
+      case Mode::Stable:
+      case Mode::Done:
+        return true;
+      case Mode::Terminating:
+        if (stack.size() > 1) {  // an operation returns to its caller
+          stack.pop_back();
+          ++stack.back().main.pc;
+          continue;
+        }
+        if (def.isOperation) f.mode = Mode::Done;  // an operation ends with ✓, no `terminate`
+        return true;
+      default:
+        break;
+    }
+    if (f.main.pc == kNoPc) {
+      blockEnd(c, instance);
+      continue;
+    }
+    const Instr& in = def.code[f.main.pc];
+    switch (in.op) {
+      case OpCode::End:
+        blockEnd(c, instance);
+        continue;
+      case OpCode::Output:
+      case OpCode::Input:
+      case OpCode::CallUndefined:
+        return true;
+      case OpCode::Wait: {
+        if (!setup_.timed) {
+          ++f.main.pc;
+          continue;
+        }
+        if (f.main.wait > 0) return true;
+        Value v;
+        if (!eval(c, instance, *in.expr, v)) return false;
+        Frame& g = c.instances[instance].back();
+        if (v.kind == ValueKind::Set) return true;  // a choice of durations: moves() offers it
+        std::int64_t n = static_cast<std::int64_t>(v.asDouble());
+        if (n <= 0) {
+          ++g.main.pc;
+          continue;
+        }
+        g.main.wait = n;
+        return true;
+      }
+      case OpCode::CallDefined: {
+        if (stack.size() > 16) {
+          fail("operation calls nest more than 16 deep (recursion is not supported)", in.range);
+          return false;
+        }
+        std::vector<Value> args;
+        for (const Expr* a : in.args) {
+          Value v;
+          if (!eval(c, instance, *a, v)) return false;
+          args.push_back(std::move(v));
+        }
+        start(c, instance, in.operation, std::move(args));
+        return true;  // start() settled the new frame
+      }
+      default: {
+        Frame& g = c.instances[instance].back();
+        Thread t = g.main;
+        if (!execSilent(c, instance, t, in)) return false;
+        c.instances[instance].back().main = t;
+        continue;
+      }
+    }
+  }
+  fail("an action does not finish (more than 100000 internal steps)", defOf(top(c, instance)).decl->range);
+  return false;
+}
+
+// --- guards and firing ----------------------------------------------------------------------
+
+bool MachineStepper::enabled(Config& c, int instance, const Frame& f, int transition) {
+  const MachineDef& def = defOf(f);
+  const Transition& t = def.transitions[transition];
+  if (t.conditionElse) {
+    for (int u : def.nodes[t.source].outgoing) {
+      if (u == transition || def.transitions[u].conditionElse) continue;
+      if (enabled(c, instance, f, u)) return false;
+    }
+    return true;
+  }
+  if (!t.condition) return true;
+  if (t.clockCondition && !setup_.timed) return (f.guardMask >> t.clockGuardBit) & 1u;
+  Value v;
+  if (!eval(c, instance, *t.condition, v)) return false;
+  return v.isTrue();
+}
+
+void MachineStepper::fire(Config& c, int instance, int transition) {
+  Frame& f = top(c, instance);
+  const MachineDef& def = defOf(f);
+  const Transition& t = def.transitions[transition];
+  for (int k : t.resets) {
+    if (k < static_cast<int>(f.clocks.size())) f.clocks[k] = 0;
+    if (setup_.observedClock && def.clocks[k] == setup_.observedClock) c.clockResetSeen = true;
+  }
+  const int sourceDepth = def.nodes[t.source].depth;
+  for (std::size_t d = sourceDepth; d < f.during.size(); ++d) f.during[d] = Thread{};
+  std::fill(f.deadlines.begin(), f.deadlines.end(), 0);
+  const int targetDepth = def.nodes[t.target].depth;
+  f.enterDepth = f.mode == Mode::Stable ? targetDepth : std::min(f.enterDepth, targetDepth);
+  f.mode = Mode::Exiting;
+  f.transition = transition;
+  f.exiting = f.leaf;
+  f.guardMask = 0;
+  f.maskPending = false;
+  f.main = Thread{def.nodes[f.leaf].exit, 0};
+  settle(c, instance);
+}
+
+void MachineStepper::offerTransition(const Config& c, int instance, int transition, const Sink& sink) {
+  Config probe = c;
+  const Frame& f = probe.instances[instance].back();
+  const MachineDef& def = defOf(f);
+  const Transition& t = def.transitions[transition];
+  if (!enabled(probe, instance, f, transition)) return;
+  LocalMove move;
+  move.def = f.def;
+  move.index = t.event;
+  auto emit = [&](const Value* input) {
+    Config next = probe;
+    if (input && t.inputVar && !assignName(next, instance, *t.inputVar, *input)) return;
+    fire(next, instance, transition);
+    sink(move, next);
+  };
+  switch (t.trigger) {
+    case TriggerKind::None:
+      move.kind = MoveKind::Tau;
+      emit(nullptr);
+      return;
+    case TriggerKind::Plain:
+      move.kind = MoveKind::Event;
+      move.out = false;
+      move.value = Value::unit();
+      emit(nullptr);
+      return;
+    case TriggerKind::Input: {
+      move.kind = MoveKind::Event;
+      move.out = false;
+      const sema::Type* type = def.events[t.event].type;
+      if (!type) {
+        move.value = Value::unit();
+        emit(nullptr);
+        return;
+      }
+      const auto* values = carrierOf(type, t.decl->range);
+      if (!values) return;
+      for (const Value& v : *values) {
+        move.value = v;
+        emit(&v);
+      }
+      return;
+    }
+    case TriggerKind::Output:
+    case TriggerKind::Sync: {
+      move.kind = MoveKind::Event;
+      move.out = t.trigger == TriggerKind::Output;
+      if (!t.value || !eval(probe, instance, *t.value, move.value)) {
+        if (!t.value) move.value = Value::unit();
+        else return;
+      }
+      emit(nullptr);
+      return;
+    }
+  }
+}
+
+// --- the moves of a frame -------------------------------------------------------------------
+
+void MachineStepper::mainMoves(const Config& c, int instance, const Sink& sink) {
+  const Frame& f = c.instances[instance].back();
+  const MachineDef& def = defOf(f);
+  if (f.main.pc == kNoPc) return;
+  const Instr& in = def.code[f.main.pc];
+  LocalMove move;
+  move.def = f.def;
+  move.index = in.event;
+  switch (in.op) {
+    case OpCode::Output: {
+      Config next = c;
+      move.kind = MoveKind::Event;
+      move.out = true;
+      if (in.expr) {
+        if (!eval(next, instance, *in.expr, move.value)) return;
+      } else {
+        move.value = Value::unit();
+      }
+      ++top(next, instance).main.pc;
+      settle(next, instance);
+      sink(move, next);
+      return;
+    }
+    case OpCode::Input: {
+      move.kind = MoveKind::Event;
+      move.out = false;
+      const sema::Type* type = def.events[in.event].type;
+      if (!type) {
+        Config next = c;
+        move.value = Value::unit();
+        ++top(next, instance).main.pc;
+        settle(next, instance);
+        sink(move, next);
+        return;
+      }
+      const auto* values = carrierOf(type, in.range);
+      if (!values) return;
+      for (const Value& v : *values) {
+        Config next = c;
+        if (in.inputVar && !assignName(next, instance, *in.inputVar, v)) continue;
+        move.value = v;
+        ++top(next, instance).main.pc;
+        settle(next, instance);
+        sink(move, next);
+      }
+      return;
+    }
+    case OpCode::CallUndefined: {
+      Config next = c;
+      move.kind = MoveKind::Call;
+      std::vector<Value> args;
+      for (const Expr* a : in.args) {
+        Value v;
+        if (!eval(next, instance, *a, v)) return;
+        args.push_back(std::move(v));
+      }
+      move.value = Value::tuple(std::move(args));
+      ++top(next, instance).main.pc;
+      settle(next, instance);
+      sink(move, next);
+      return;
+    }
+    case OpCode::Wait: {
+      if (!setup_.timed || f.main.wait > 0) return;
+      Config probe = c;
+      Value v;
+      if (!eval(probe, instance, *in.expr, v) || v.kind != ValueKind::Set) return;
+      move.kind = MoveKind::Tau;
+      for (const Value& d : v.elems) {
+        Config next = probe;
+        std::int64_t n = static_cast<std::int64_t>(d.asDouble());
+        Frame& g = top(next, instance);
+        if (n <= 0) {
+          ++g.main.pc;
+          settle(next, instance);
+        } else {
+          g.main.wait = n;
+        }
+        sink(move, next);
+      }
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+// A during thread whose next instruction is an End or a started wait needs no move.
+bool MachineStepper::normalizeDuring(Config& c, int instance, int depth) {
+  for (int guard = 0; guard < 1000; ++guard) {
+    Frame& f = top(c, instance);
+    Thread& t = f.during[depth];
+    if (t.pc == kNoPc) return true;
+    const Instr& in = defOf(f).code[t.pc];
+    if (in.op == OpCode::End) {
+      t = Thread{};
+      return true;
+    }
+    if (in.op == OpCode::Wait) {
+      if (!setup_.timed) {
+        ++t.pc;
+        continue;
+      }
+      if (t.wait > 0) return true;
+      Value v;
+      if (!eval(c, instance, *in.expr, v)) return false;
+      Thread& u = top(c, instance).during[depth];
+      if (v.kind == ValueKind::Set) return true;
+      std::int64_t n = static_cast<std::int64_t>(v.asDouble());
+      if (n <= 0) {
+        ++u.pc;
+        continue;
+      }
+      u.wait = n;
+      return true;
+    }
+    return true;
+  }
+  return true;
+}
+
+void MachineStepper::duringMoves(const Config& c, int instance, int depth, const Sink& sink) {
+  const Frame& f = c.instances[instance].back();
+  const MachineDef& def = defOf(f);
+  const Thread& thread = f.during[depth];
+  if (thread.pc == kNoPc) return;
+  const Instr& in = def.code[thread.pc];
+  LocalMove move;
+  move.def = f.def;
+  move.index = in.event;
+  auto finish = [&](Config& next) {
+    ++top(next, instance).during[depth].pc;
+    normalizeDuring(next, instance, depth);
+    sink(move, next);
+  };
+  switch (in.op) {
+    case OpCode::Output: {
+      Config next = c;
+      move.kind = MoveKind::Event;
+      move.out = true;
+      if (in.expr) {
+        if (!eval(next, instance, *in.expr, move.value)) return;
+      } else {
+        move.value = Value::unit();
+      }
+      finish(next);
+      return;
+    }
+    case OpCode::Input: {
+      move.kind = MoveKind::Event;
+      const sema::Type* type = def.events[in.event].type;
+      if (!type) {
+        Config next = c;
+        move.value = Value::unit();
+        finish(next);
+        return;
+      }
+      const auto* values = carrierOf(type, in.range);
+      if (!values) return;
+      for (const Value& v : *values) {
+        Config next = c;
+        if (in.inputVar && !assignName(next, instance, *in.inputVar, v)) continue;
+        move.value = v;
+        finish(next);
+      }
+      return;
+    }
+    case OpCode::CallUndefined: {
+      Config next = c;
+      move.kind = MoveKind::Call;
+      std::vector<Value> args;
+      for (const Expr* a : in.args) {
+        Value v;
+        if (!eval(next, instance, *a, v)) return;
+        args.push_back(std::move(v));
+      }
+      move.value = Value::tuple(std::move(args));
+      finish(next);
+      return;
+    }
+    case OpCode::CallDefined:
+      fail("calling a defined operation from a during action is not supported by the model checker yet", in.range);
+      return;
+    case OpCode::Wait: {
+      if (!setup_.timed || thread.wait > 0) return;
+      Config probe = c;
+      Value v;
+      if (!eval(probe, instance, *in.expr, v) || v.kind != ValueKind::Set) return;
+      move.kind = MoveKind::Tau;
+      for (const Value& d : v.elems) {
+        Config next = probe;
+        Thread& t = top(next, instance).during[depth];
+        std::int64_t n = static_cast<std::int64_t>(d.asDouble());
+        if (n <= 0) {
+          ++t.pc;
+          normalizeDuring(next, instance, depth);
+        } else {
+          t.wait = n;
+        }
+        sink(move, next);
+      }
+      return;
+    }
+    default: {
+      Config next = c;
+      Thread t = top(next, instance).during[depth];
+      if (!execSilent(next, instance, t, in)) return;
+      top(next, instance).during[depth] = t;
+      normalizeDuring(next, instance, depth);
+      move.kind = MoveKind::Tau;
+      sink(move, next);
+      return;
+    }
+  }
+}
+
+void MachineStepper::moves(const Config& c, int instance, const Sink& sink) {
+  const Frame& f = c.instances[instance].back();
+  const MachineDef& def = defOf(f);
+  if (f.maskPending) {
+    // Untimed: a condition on clocks may or may not hold (semantics.md §6.6) — an internal
+    // choice of which clock-guarded transitions are offered.
+    std::vector<int> bits;
+    std::vector<int> nodes = f.mode == Mode::AtPseudo ? std::vector<int>{f.leaf} : pathOf(f);
+    for (int n : nodes)
+      for (int t : def.nodes[n].outgoing)
+        if (def.transitions[t].clockCondition) bits.push_back(def.transitions[t].clockGuardBit);
+    if (bits.size() > 12) {
+      fail("more than 12 clock-guarded transitions are offered at once in the untimed semantics",
+           def.decl->range);
+      return;
+    }
+    LocalMove move;
+    move.kind = MoveKind::Tau;
+    for (std::uint32_t subset = 0; subset < (1u << bits.size()); ++subset) {
+      Config next = c;
+      Frame& g = top(next, instance);
+      g.maskPending = false;
+      g.guardMask = 0;
+      for (std::size_t b = 0; b < bits.size(); ++b)
+        if (subset & (1u << b)) g.guardMask |= 1u << bits[b];
+      sink(move, next);
+    }
+    return;
+  }
+  switch (f.mode) {
+    case Mode::AtPseudo: {
+      for (int t : def.nodes[f.leaf].outgoing) offerTransition(c, instance, t, sink);
+      // Ancestors already entered (a junction inside an active composite) can still leave.
+      std::vector<int> path = pathOf(f);
+      for (std::size_t i = 1; i < path.size(); ++i)
+        if (def.nodes[path[i]].depth < f.enterDepth)
+          for (int t : def.nodes[path[i]].outgoing) offerTransition(c, instance, t, sink);
+      return;
+    }
+    case Mode::Stable: {
+      for (int n : pathOf(f))
+        for (int t : def.nodes[n].outgoing) offerTransition(c, instance, t, sink);
+      for (std::size_t d = 0; d < f.during.size(); ++d) duringMoves(c, instance, static_cast<int>(d), sink);
+      return;
+    }
+    case Mode::Entering:
+    case Mode::Exiting:
+    case Mode::Action:
+      mainMoves(c, instance, sink);
+      return;
+    case Mode::Terminating: {
+      if (c.instances[instance].size() != 1 || def.isOperation) return;
+      Config next = c;
+      top(next, instance).mode = Mode::Done;
+      LocalMove move;
+      move.kind = MoveKind::Terminate;
+      sink(move, next);
+      return;
+    }
+    case Mode::Done:
+      return;
+  }
+}
+
+// --- time -------------------------------------------------------------------------------------
+
+bool MachineStepper::canTock(const Config& c, int instance) {
+  const auto& stack = c.instances[instance];
+  for (const Frame& f : stack)
+    for (auto d : f.deadlines)
+      if (d == 1) return false;  // a deadline has expired: time stops (timelock)
+  const Frame& f = stack.back();
+  const MachineDef& def = defOf(f);
+  if (f.maskPending) return false;
+  switch (f.mode) {
+    case Mode::Done:
+      return false;
+    case Mode::Entering:
+    case Mode::Exiting:
+    case Mode::Action: {
+      if (f.main.pc == kNoPc) return false;
+      const Instr& in = def.code[f.main.pc];
+      if (in.op == OpCode::Output || in.op == OpCode::Input) return true;
+      if (in.op == OpCode::Wait) return f.main.wait > 0;
+      return false;  // urgent: platform calls (semantics.md §6.3) and internal steps
+    }
+    case Mode::Stable: {
+      for (const Thread& t : f.during) {
+        if (t.pc == kNoPc) continue;
+        const Instr& in = def.code[t.pc];
+        if (in.op == OpCode::CallUndefined) return false;
+        if (in.op == OpCode::Wait && t.wait == 0) return false;
+      }
+      // A transition deadline `<{d}`: the trigger must happen within d units of the source
+      // being entered while the transition is enabled (docs/semantics-notes.md).
+      Config probe = c;
+      for (int n : pathOf(f))
+        for (int ti : def.nodes[n].outgoing) {
+          const Transition& t = def.transitions[ti];
+          if (!t.deadline || f.entryClocks.empty()) continue;
+          Value d;
+          if (!eval(probe, instance, *t.deadline, d)) continue;
+          if (enabled(probe, instance, f, ti) &&
+              f.entryClocks[def.nodes[t.source].depth] >= static_cast<std::int64_t>(d.asDouble()))
+            return false;
+        }
+      return true;
+    }
+    case Mode::AtPseudo:
+    case Mode::Terminating:
+      return true;
+  }
+  return true;
+}
+
+void MachineStepper::tock(Config& c, int instance) {
+  auto& stack = c.instances[instance];
+  for (Frame& f : stack) {
+    const MachineDef& def = defOf(f);
+    for (auto& k : f.clocks) k = std::min<std::int64_t>(k + 1, def.clockCap);
+    for (auto& k : f.entryClocks) k = std::min<std::int64_t>(k + 1, std::max<std::int64_t>(def.clockCap, 1));
+    for (auto& d : f.deadlines)
+      if (d > 1) --d;
+  }
+  Frame& f = stack.back();
+  bool resettle = false;
+  if (f.main.pc != kNoPc && f.main.wait > 0 && --f.main.wait == 0) {
+    ++f.main.pc;
+    resettle = true;
+  }
+  for (std::size_t d = 0; d < f.during.size(); ++d) {
+    Thread& t = f.during[d];
+    if (t.pc != kNoPc && t.wait > 0 && --t.wait == 0) {
+      ++t.pc;
+      normalizeDuring(c, instance, static_cast<int>(d));
+    }
+  }
+  if (resettle) settle(c, instance);
+}
+
+bool MachineStepper::isEntered(const Config& c, int instance, const Decl* node) const {
+  const Frame& f = c.instances[instance].front();
+  const MachineDef& def = defOf(f);
+  auto it = def.nodeIndex.find(node);
+  if (it == def.nodeIndex.end()) return false;
+  int target = it->second;
+  std::vector<int> path = pathOf(f);
+  // Nodes below the one being exited have left already; the leaf being entered has not
+  // finished its entry action yet.
+  int cut = 0;
+  if (f.mode == Mode::Exiting) {
+    while (cut < static_cast<int>(path.size()) && path[cut] != f.exiting) ++cut;
+  } else if (f.mode == Mode::Action) {
+    const Transition& t = def.transitions[f.transition];
+    while (cut < static_cast<int>(path.size()) && path[cut] != t.source) ++cut;
+    ++cut;
+  } else if (f.mode == Mode::Entering) {
+    cut = 1;
+  }
+  for (int i = cut; i < static_cast<int>(path.size()); ++i)
+    if (path[i] == target) return def.nodes[target].kind == NodeKind::State ||
+                                  def.nodes[target].kind == NodeKind::Final;
+  return false;
+}
+
+void MachineStepper::describe(const Config& c, int instance, std::vector<MachineConfiguration>& out,
+                              const std::string& name) const {
+  const auto& stack = c.instances[instance];
+  for (std::size_t k = 0; k < stack.size(); ++k) {
+    const Frame& f = stack[k];
+    const MachineDef& def = defOf(f);
+    MachineConfiguration mc;
+    mc.name = k == 0 ? name : name + " → " + def.name;
+    std::vector<int> path = pathOf(f);
+    for (auto it = path.rbegin(); it != path.rend(); ++it) mc.activeStates.push_back(def.nodes[*it].path);
+    auto nodeName = [&](int n) { return n == kNone ? std::string("?") : def.nodes[n].path; };
+    auto transName = [&](int t) {
+      return t == kNone ? std::string("?") : def.transitions[t].decl->name.text;
+    };
+    switch (f.mode) {
+      case Mode::AtPseudo: mc.activity = "at junction " + nodeName(f.leaf); break;
+      case Mode::Entering: mc.activity = "entry action of " + nodeName(f.leaf); break;
+      case Mode::Stable: mc.activity = "idle"; break;
+      case Mode::Exiting: mc.activity = "exit action of " + nodeName(f.exiting) + " (transition " + transName(f.transition) + ")"; break;
+      case Mode::Action: mc.activity = "action of transition " + transName(f.transition); break;
+      case Mode::Terminating: mc.activity = "final state reached"; break;
+      case Mode::Done: mc.activity = "terminated"; break;
+    }
+    if (f.main.wait > 0) mc.activity += ", waiting " + std::to_string(f.main.wait);
+    for (std::size_t i = 0; i < def.variables.size(); ++i)
+      mc.variables.emplace_back(def.variables[i]->name.text, toSourceString(f.vars[i]));
+    for (std::size_t i = 0; i < def.params.size(); ++i)
+      mc.variables.emplace_back(def.params[i]->name.text, toSourceString(f.params[i]));
+    for (std::size_t i = 0; i < def.clocks.size(); ++i) {
+      std::string v = std::to_string(f.clocks[i]);
+      if (f.clocks[i] >= def.clockCap) v = "≥" + v;
+      mc.clocks.emplace_back(def.clocks[i]->name.text, v);
+    }
+    out.push_back(std::move(mc));
+  }
+}
+
+}  // namespace rc::semantics

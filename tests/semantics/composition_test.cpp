@@ -1,0 +1,160 @@
+// Controllers, modules, connections, buffers and defined operations (semantics.md §4.5, §7, §8).
+#include <gtest/gtest.h>
+
+#include "check/checks.h"
+#include "semantics_util.h"
+
+namespace rc::semantics::testing {
+namespace {
+
+using Set = std::set<std::string>;
+
+const char* kTwoMachines = R"(package P
+interface E { event go event done }
+controller C {
+  uses E
+  stm A {
+    event go
+    event ping : nat
+    initial i
+    state s {}
+    transition t0 { from i to s }
+    transition t1 { from s to s trigger go action ping!1 }
+  }
+  stm B {
+    event pong : nat
+    event done
+    var v : nat
+    initial i
+    state s {}
+    transition t0 { from i to s }
+    transition t1 { from s to s trigger pong?v action done }
+  }
+  connection C on go to A on go
+  connection A on ping to B on pong
+  connection B on done to C on done
+}
+)";
+
+TEST(Controller, SynchronousConnectionIsHidden) {
+  auto b = build(kTwoMachines, "P::C", false);
+  ASSERT_TRUE(b.system) << b.errors;
+  Set t = traces(*b.system, 3);
+  EXPECT_TRUE(t.count("P::C::go.in, P::C::done.out"));
+  EXPECT_TRUE(t.count("P::C::go.in, P::C::done.out, P::C::go.in"));
+  EXPECT_FALSE(t.count("P::C::done.out"));
+  for (const auto& tr : t) EXPECT_EQ(tr.find("ping"), std::string::npos) << tr;
+  EXPECT_EQ(check::checkDeadlockFree(*b.system).verdict, check::Verdict::Holds);
+}
+
+TEST(Controller, DefinedOperationRunsInline) {
+  // test3: the controller defines `op`, so its call is replaced by the operation's behaviour.
+  auto b = build(R"(package P
+operation op(x : nat) {
+  event a : nat
+  event b : nat
+  var y : nat
+  initial i
+  state s {}
+  final f
+  transition t1 { from i to s }
+  transition t2 { from s to f trigger a?y action b!(x + y) }
+}
+interface I { op(x : nat) }
+controller C {
+  event e : nat
+  event f : nat
+  opref r = op
+  stm S {
+    event a : nat
+    event b : nat
+    requires I
+    initial i
+    final f
+    transition t { from i to f action op(1) }
+  }
+  connection C on e to S on a
+  connection S on b to C on f
+}
+)", "P::C", false);
+  ASSERT_TRUE(b.system) << b.errors;
+  Set t = traces(*b.system, 4);
+  EXPECT_TRUE(t.count("P::C::e.in.0, P::C::f.out.1, P::C::terminate, ✓"));
+  EXPECT_TRUE(t.count("P::C::e.in.1, P::C::f.out.2"));
+  EXPECT_TRUE(t.count("P::C::e.in.2, P::C::f.out.1"));  // Plus(1, 2) leaves core_nat: stays 1
+}
+
+TEST(Module, AsynchronousBufferOverwrites) {
+  auto b = build(R"(package P
+interface E { event x : nat event y : nat }
+robotic platform RP { uses E }
+controller C1 {
+  uses E
+  stm M {
+    uses E
+    initial i
+    state s {}
+    transition t0 { from i to s }
+    transition t1 { from s to s trigger x?v action y!v }
+    var v : nat
+  }
+  connection C1 on x to M on x
+  connection M on y to C1 on y
+}
+controller C2 {
+  event y : nat
+  event z : nat
+  stm N {
+    event y : nat
+    event z : nat
+    var w : nat
+    initial i
+    state s {}
+    transition t0 { from i to s }
+    transition t1 { from s to s trigger y?w action z!w }
+  }
+  connection C2 on y to N on y
+  connection N on z to C2 on z
+}
+module Mod {
+  rref rp = RP
+  cref c1 = C1
+  cref c2 = C2
+  connection rp on x to c1 on x ( _async )
+  connection c1 on y to c2 on y ( _async )
+}
+)", "P::Mod", false);
+  ASSERT_TRUE(b.system) << b.errors;
+  Set t = traces(*b.system, 3);
+  EXPECT_TRUE(t.count("P::Mod::x.in.1, P::Mod::x.in.2"));
+  for (const auto& tr : t) {
+    EXPECT_EQ(tr.find("::y"), std::string::npos) << tr;
+    EXPECT_EQ(tr.find("::z"), std::string::npos) << tr;  // z is not connected to the platform
+  }
+  EXPECT_EQ(check::checkDivergenceFree(*b.system).verdict, check::Verdict::Holds);
+}
+
+TEST(Controller, TerminationNeedsEveryMachine) {
+  auto b = build(R"(package P
+controller C {
+  stm A { initial i final f transition t { from i to f } }
+  stm B { event a initial i state s {} final f transition t0 { from i to s } transition t1 { from s to f trigger a } }
+}
+)", "P::C", false);
+  ASSERT_TRUE(b.system) << b.errors;
+  // B's `a` is not connected: hidden, so B may finish on its own; termination is joint.
+  EXPECT_EQ(traces(*b.system, 2), (Set{"", "P::C::terminate", "P::C::terminate, ✓"}));
+}
+
+TEST(Timed, MaximalProgressAcrossMachines) {
+  auto b = build(kTwoMachines, "P::C", true);
+  ASSERT_TRUE(b.system) << b.errors;
+  Set t = traces(*b.system, 3);
+  // The hidden ping/pong is urgent; `done` (visible) may wait.
+  EXPECT_TRUE(t.count("P::C::go.in, tock, P::C::done.out"));
+  EXPECT_TRUE(t.count("tock, P::C::go.in, P::C::done.out"));
+  EXPECT_EQ(check::checkTimedDeadlockFree(*b.system).verdict, check::Verdict::Holds);
+}
+
+}  // namespace
+}  // namespace rc::semantics::testing
