@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
   rc::cli::Action run;
   rc::cli::addCheckCommand(app, run);
   rc::cli::addFormatCommand(app, run);
+  rc::cli::addVerifyCommand(app, run);
+  rc::cli::addExploreCommand(app, run);
+  rc::cli::addAnimateCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -28,7 +28,9 @@ struct Bounds {
   std::int64_t realMin = -2, realMax = 2;
   std::int64_t clockMax = 10;       // core_clock_type = {0..clockMax}
   std::size_t seqMaxLength = 2;     // LSeq(T, 2); strings likewise over `chars`
-  std::size_t givenTypeSize = 2;    // carrier size of a given type `type T` (RoboTool: 2? see .cpp)
+  std::size_t givenTypeSize = 2;    // carrier size of a given type `type T` (our choice; RoboTool
+                                    // leaves given types to the user)
+  std::string stringChars = "ab";   // the characters of the finite `string` carrier
 };
 
 // Why an operation gave no value.
@@ -56,6 +58,19 @@ class ValueDomain {
   EvalStatus mod(const Value& a, const Value& b, const sema::Type* type, Value& out) const;
   EvalStatus neg(const Value& a, const sema::Type* type, Value& out) const;
 
+  // Arithmetic with a message saying why it failed (`opCode`: 0 plus, 1 minus, 2 mult, 3 div,
+  // 4 mod), for the evaluator.
+  EvalStatus arith(int opCode, const Value& a, const Value& b, const sema::Type* type, Value& out,
+                   std::string* message) const;
+
+  // The inclusive range of a numeric type in the finite domain; false for other types.
+  bool range(const sema::Type* type, std::int64_t& lo, std::int64_t& hi) const;
+
+  // Adjusts a well-typed value to the representation `type` has in this domain: in the
+  // concrete domain an Int stored where a real is expected becomes a Real (also inside sets,
+  // sequences, tuples, records and relations), so that encodings stay canonical.
+  Value coerce(const sema::Type* type, Value v) const;
+
   // The default initial value of a variable of `type` (0, true, empty, first literal,
   // field-wise for records; semantics.md §3).
   Value defaultValue(const sema::Type* type) const;
@@ -72,6 +87,9 @@ class ValueDomain {
   std::int64_t indexInCarrier(const sema::Type* type, const Value& v) const;
 
  private:
+  bool build(const sema::Type* type, std::size_t limit, std::vector<Value>& out,
+             std::string& error) const;
+
   DomainKind kind_;
   Bounds bounds_;
   const sema::Model& model_;

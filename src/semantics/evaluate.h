@@ -27,6 +27,8 @@ class Environment {
   virtual std::int64_t sinceEntry(const ast::Decl* state) = 0;
 };
 
+class EvalWalk;  // evaluate.cpp
+
 class ExpressionEvaluator {
  public:
   ExpressionEvaluator(const Instantiation& instantiation);
@@ -45,6 +47,7 @@ class ExpressionEvaluator {
   std::string message_;
   SourceRange range_;
   // (implementation state: binder scopes, caches)
+  friend class EvalWalk;
   struct Impl;
   std::shared_ptr<Impl> impl_;
 };

@@ -38,14 +38,12 @@ void encodeConfig(const Config& c, const Layout& layout, std::string& out) {
   for (const auto& stack : c.instances) {
     putVar(out, stack.size());
     for (const Frame& f : stack) {
-      const MachineDef& def = *(*layout.defs)[f.def];
       if (&f != &stack.front()) putVar(out, f.def);
       putInt(out, f.leaf);
-      out.push_back(static_cast<char>(static_cast<int>(f.mode) | (f.maskPending ? 0x80 : 0)));
+      out.push_back(static_cast<char>(f.mode));
       putInt(out, f.transition);
       putInt(out, f.exiting);
       putVar(out, f.enterDepth);
-      if (def.clockGuardBits > 0) putVar(out, f.guardMask);
       putInt(out, f.main.pc);
       putVar(out, f.main.wait);
       for (const Thread& t : f.during) {
@@ -84,12 +82,10 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c) {
       f.leaf = static_cast<int>(getInt(in));
       auto modeByte = static_cast<unsigned char>(in.front());
       in.remove_prefix(1);
-      f.mode = static_cast<Mode>(modeByte & 0x7F);
-      f.maskPending = (modeByte & 0x80) != 0;
+      f.mode = static_cast<Mode>(modeByte);
       f.transition = static_cast<int>(getInt(in));
       f.exiting = static_cast<int>(getInt(in));
       f.enterDepth = static_cast<int>(getVar(in));
-      f.guardMask = def.clockGuardBits > 0 ? static_cast<std::uint32_t>(getVar(in)) : 0;
       f.main.pc = static_cast<int>(getInt(in));
       f.main.wait = static_cast<std::int64_t>(getVar(in));
       f.during.resize(def.hasDuring ? def.maxDepth : 0);

@@ -39,8 +39,6 @@ struct Frame {
   int transition = kNone;  // Exiting / Action
   int exiting = kNone;     // Exiting
   int enterDepth = 0;      // Entering: depth of the first node entered by this transition
-  bool maskPending = false;  // untimed: the clock-guard choice is still to be made
-  std::uint32_t guardMask = 0;
   Thread main;
   std::vector<Thread> during;              // per depth, when the def has during actions
   std::vector<std::int64_t> deadlines;     // remaining + 1; 0 = inactive

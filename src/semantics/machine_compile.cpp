@@ -202,7 +202,6 @@ class Compiler {
       noteClockUses(t.condition);
       if (eval_.mentionsClock(*t.condition)) {
         t.clockCondition = true;
-        t.clockGuardBit = def_->clockGuardBits++;
       }
     }
     for (const auto& r : td.resets) t.resets.push_back(clockOf(r));

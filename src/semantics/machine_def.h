@@ -42,7 +42,6 @@ struct Transition {
   const ast::Expr* condition = nullptr;      // null: true
   bool conditionElse = false;
   bool clockCondition = false;               // condition mentions since/sinceEntry
-  int clockGuardBit = kNone;                 // untimed: bit in the frame's guard mask
   std::vector<int> resets;                   // clock indices
   const ast::Expr* deadline = nullptr;
   int action = kNone;                        // code block start
@@ -115,7 +114,6 @@ struct MachineDef {
   std::map<const ast::Decl*, int> callIndex;
   int maxDepth = 1;            // number of node levels
   int deadlineSlots = 0;       // statement-deadline nesting
-  int clockGuardBits = 0;      // untimed: transitions whose condition mentions a clock
   bool hasDuring = false;
   bool usesSinceEntry = false; // sinceEntry or transition deadlines: per-level entry counters
   std::int64_t clockCap = 11;  // clocks saturate here (largest compared constant + 1)

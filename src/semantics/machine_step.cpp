@@ -146,11 +146,6 @@ void MachineStepper::becomeStable(Frame& f) {
     }
   }
   f.enterDepth = 0;
-  if (!setup_.timed && def.clockGuardBits > 0) {
-    for (int n : pathOf(f))
-      for (int t : def.nodes[n].outgoing)
-        if (def.transitions[t].clockCondition) f.maskPending = true;
-  }
 }
 
 void MachineStepper::enterTarget(Config& c, int instance, int transition) {
@@ -166,9 +161,6 @@ void MachineStepper::enterTarget(Config& c, int instance, int transition) {
     case NodeKind::Junction:
     case NodeKind::Initial:
       f.mode = Mode::AtPseudo;
-      if (!setup_.timed && def.clockGuardBits > 0)
-        for (int u : n.outgoing)
-          if (def.transitions[u].clockCondition) f.maskPending = true;
       break;
     case NodeKind::State:
       f.mode = Mode::Entering;
@@ -327,8 +319,11 @@ bool MachineStepper::settle(Config& c, int instance) {
     Frame& f = stack.back();
     const MachineDef& def = defOf(f);
     switch (f.mode) {
-      case Mode::AtPseudo:
       case Mode::Stable:
+        for (std::size_t d = 0; d < f.during.size(); ++d)
+          if (!normalizeDuring(c, instance, static_cast<int>(d))) return false;
+        return true;
+      case Mode::AtPseudo:
       case Mode::Done:
         return true;
       case Mode::Terminating:
@@ -413,7 +408,9 @@ bool MachineStepper::enabled(Config& c, int instance, const Frame& f, int transi
     return true;
   }
   if (!t.condition) return true;
-  if (t.clockCondition && !setup_.timed) return (f.guardMask >> t.clockGuardBit) & 1u;
+  // Untimed: a condition on clocks is weakened to true (semantics.md §6.6; clocks0 expects the
+  // machine to stay deadlock-free, which only the weakening gives).
+  if (t.clockCondition && !setup_.timed) return true;
   Value v;
   if (!eval(c, instance, *t.condition, v)) return false;
   return v.isTrue();
@@ -435,8 +432,6 @@ void MachineStepper::fire(Config& c, int instance, int transition) {
   f.mode = Mode::Exiting;
   f.transition = transition;
   f.exiting = f.leaf;
-  f.guardMask = 0;
-  f.maskPending = false;
   f.main = Thread{def.nodes[f.leaf].exit, 0};
   settle(c, instance);
 }
@@ -719,32 +714,6 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
 void MachineStepper::moves(const Config& c, int instance, const Sink& sink) {
   const Frame& f = c.instances[instance].back();
   const MachineDef& def = defOf(f);
-  if (f.maskPending) {
-    // Untimed: a condition on clocks may or may not hold (semantics.md §6.6) — an internal
-    // choice of which clock-guarded transitions are offered.
-    std::vector<int> bits;
-    std::vector<int> nodes = f.mode == Mode::AtPseudo ? std::vector<int>{f.leaf} : pathOf(f);
-    for (int n : nodes)
-      for (int t : def.nodes[n].outgoing)
-        if (def.transitions[t].clockCondition) bits.push_back(def.transitions[t].clockGuardBit);
-    if (bits.size() > 12) {
-      fail("more than 12 clock-guarded transitions are offered at once in the untimed semantics",
-           def.decl->range);
-      return;
-    }
-    LocalMove move;
-    move.kind = MoveKind::Tau;
-    for (std::uint32_t subset = 0; subset < (1u << bits.size()); ++subset) {
-      Config next = c;
-      Frame& g = top(next, instance);
-      g.maskPending = false;
-      g.guardMask = 0;
-      for (std::size_t b = 0; b < bits.size(); ++b)
-        if (subset & (1u << b)) g.guardMask |= 1u << bits[b];
-      sink(move, next);
-    }
-    return;
-  }
   switch (f.mode) {
     case Mode::AtPseudo: {
       for (int t : def.nodes[f.leaf].outgoing) offerTransition(c, instance, t, sink);
@@ -789,7 +758,6 @@ bool MachineStepper::canTock(const Config& c, int instance) {
       if (d == 1) return false;  // a deadline has expired: time stops (timelock)
   const Frame& f = stack.back();
   const MachineDef& def = defOf(f);
-  if (f.maskPending) return false;
   switch (f.mode) {
     case Mode::Done:
       return false;

@@ -13,11 +13,22 @@ namespace rc::semantics {
 using namespace ast;
 
 std::string roboToolName(const sema::Model& model, const Decl& element) {
+  // The package comes from the file of the top-level element; the rest of the qualified name
+  // is the element path inside it.
+  const Item* top = &element;
+  while (const Item* p = model.parentOf(*top)) top = p;
   std::string package;
+  if (auto f = model.fileOf.find(top); f != model.fileOf.end() && f->second->package)
+    package = f->second->package->str();
+  std::string path = element.name.text;
   if (auto it = model.qualifiedName.find(&element); it != model.qualifiedName.end()) {
-    const std::string& qn = it->second;
-    auto cut = qn.rfind("::");
-    package = cut == std::string::npos ? "" : qn.substr(0, cut);
+    path = it->second;
+    if (!package.empty() && path.compare(0, package.size() + 2, package + "::") == 0)
+      path = path.substr(package.size() + 2);
+  }
+  if (element.kind == ItemKind::Operation) {
+    auto cut = path.rfind("::");
+    path = cut == std::string::npos ? "OP_" + path : path.substr(0, cut + 2) + "OP_" + path.substr(cut + 2);
   }
   std::string mangled;
   for (std::size_t i = 0; i < package.size(); ++i) {
@@ -28,8 +39,7 @@ std::string roboToolName(const sema::Model& model, const Decl& element) {
       mangled += package[i];
     }
   }
-  std::string name = element.kind == ItemKind::Operation ? "OP_" + element.name.text : element.name.text;
-  return mangled.empty() ? name : mangled + "::" + name;
+  return mangled.empty() ? path : mangled + "::" + path;
 }
 
 namespace {

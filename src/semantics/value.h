@@ -27,7 +27,7 @@ enum class ValueKind : std::uint8_t {
   Tuple,   // elems = components (also products and maplets)
   Record,  // elems = fields in declaration order; `decl` = the RecordDecl
   Set,     // elems sorted (by compare) and without duplicates
-  Seq,     // elems in order
+  Seq,     // elems in order; `i` = 1 marks a string (elems = character codes as Int)
   Unit,    // no value (untyped events, operation calls)
 };
 
@@ -47,6 +47,10 @@ struct Value {
   static Value record(const ast::Decl* recordDecl, std::vector<Value> fields);
   static Value set(std::vector<Value> elems);  // sorts and removes duplicates
   static Value seq(std::vector<Value> elems);
+  // A `string` value: a Seq of character codes with `i` = 1.
+  static Value string(std::string_view text);
+  std::string stringText() const;  // the characters of a string value
+  bool isString() const { return kind == ValueKind::Seq && i == 1; }
 
   bool isTrue() const { return kind == ValueKind::Bool && i != 0; }
   // Numeric value as a double (Int or Real).
@@ -65,6 +69,9 @@ std::size_t hashValue(const Value& v);
 // sequences; records as value.cpp documents. Enumeration and record names come from
 // `model.qualifiedName`.
 std::string toEventString(const Value& v, const sema::Model& model);
+// `Pkg_Enum_Lit` for literal `index` of `enumDecl` (also the CSP name of the literal).
+std::string enumLiteralEventName(const ast::Decl* enumDecl, std::int64_t index, const sema::Model& model);
+
 // The spelling a RoboChart user writes: `3`, `true`, `Loc::left`, `(| 1, 2 |)`, `{0, 1}`,
 // `<1, 2>`, `R(| f = 1 |)` — used in configurations of counter-examples.
 std::string toSourceString(const Value& v);
@@ -75,6 +82,11 @@ std::string toSourceString(const Value& v);
 // as their fields. Equal values have equal encodings.
 void encodeValue(const Value& v, std::string& out);
 // Reads one value of type `type` from the front of `bytes` and advances it.
+// This form cannot decode records (it has no field types): it returns Unit for them.
 Value decodeValue(const sema::Type* type, std::string_view& bytes, bool concreteReals);
+// The complete form: field types of records come from `model`; `ok` (optional) is false when
+// the bytes ran out or the type has no encoding (type variables, vectors).
+Value decodeValue(const sema::Type* type, std::string_view& bytes, bool concreteReals,
+                  const sema::Model& model, bool* ok = nullptr);
 
 }  // namespace rc::semantics

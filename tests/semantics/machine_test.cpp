@@ -252,8 +252,8 @@ stm S {
   EXPECT_EQ(check::checkTimelockFree(*b.system).verdict, check::Verdict::Fails);
 }
 
-TEST(Timed, UntimedClockConditionMayOrMayNotHold) {
-  // clocks1: without time, a clock condition is an internal choice (semantics.md §6.6).
+TEST(Timed, UntimedClockConditionIsWeakenedToTrue) {
+  // semantics.md §6.6 and clocks0: without time, a condition on clocks is ignored.
   auto b = build(R"(package P
 stm S {
   event a
@@ -266,8 +266,7 @@ stm S {
 })", "P::S", false);
   ASSERT_TRUE(b.system) << b.errors;
   EXPECT_TRUE(traces(*b.system, 1).count("P::S::a.in"));
-  EXPECT_EQ(check::checkDeadlockFree(*b.system).verdict, check::Verdict::Fails);
-  EXPECT_EQ(check::checkTerminates(*b.system).verdict, check::Verdict::Fails);
+  EXPECT_EQ(check::checkTerminates(*b.system).verdict, check::Verdict::Holds);
 }
 
 TEST(Timed, SinceEntryCountsFromTheEndOfTheEntryAction) {

@@ -1,0 +1,17 @@
+// Turns a check's counter-example (state bytes and labels) into names and configurations
+// while its system is still alive.
+#pragma once
+
+#include "check/check_result.h"
+#include "cli/verify_result.h"
+#include "semantics/system.h"
+
+namespace rc::cli {
+
+RenderedBehaviour renderBehaviour(const semantics::RoboChartSystem& system, const check::CounterExample& example,
+                                  const std::string& semantics);
+
+// A failure that no behaviour demonstrates ("no such behaviour exists: …").
+RenderedBehaviour noBehaviour(const std::string& semantics, const std::string& failure);
+
+}  // namespace rc::cli

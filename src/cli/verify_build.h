@@ -1,0 +1,38 @@
+// Instantiating and compiling one element into a RoboChartSystem, as verify, explore and
+// animate all do: semantics::instantiate (decisions.md §4) then semantics::buildSystem.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sema/driver.h"
+#include "semantics/instantiation.h"
+#include "semantics/system.h"
+
+namespace rc::cli {
+
+struct BuildRequest {
+  const ast::Decl* element = nullptr;
+  bool timed = false;
+  const ast::File* assertionsFile = nullptr;      // its csp blocks apply (level 3)
+  const std::vector<ast::WithParam>* with = nullptr;  // level 4
+  std::vector<std::pair<std::string, std::string>> sets;  // --set, level 5
+  std::vector<std::string> roots;                  // folders searched for instantiations.csp
+  const ast::Decl* observedClock = nullptr;
+};
+
+struct BuiltSystem {
+  std::unique_ptr<semantics::Instantiation> instantiation;  // outlives the system
+  std::unique_ptr<semantics::RoboChartSystem> system;       // null when it could not be built
+  std::string error;                                         // why (file:line:col: message)
+  std::vector<std::string> warnings;                         // rendered, one line each
+};
+
+BuiltSystem buildElementSystem(const sema::Project& project, const BuildRequest& request);
+
+// "file:line:col: message" (or just the message for a diagnostic without a place).
+std::string diagnosticLine(const SourceManager& sources, const Diagnostic& d);
+
+}  // namespace rc::cli

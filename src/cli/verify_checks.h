@@ -1,0 +1,34 @@
+// One assertion → the checks of src/check/ (decisions.md §5): which semantics, which check,
+// what negation means, what is unsupported until the refinement checker (part 2) exists.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "check/check_result.h"
+#include "cli/verify_assertions.h"
+#include "cli/verify_progress.h"
+#include "cli/verify_result.h"
+#include "sema/driver.h"
+
+namespace rc::cli {
+
+struct VerifySettings {
+  std::vector<std::pair<std::string, std::string>> sets;
+  std::vector<std::string> roots;
+  std::uint64_t maxStates = 0;
+  std::size_t maxMemoryBytes = 0;
+  const std::atomic<bool>* cancel = nullptr;
+  ProgressDisplay* progress = nullptr;
+  // Instantiation / build warnings, each reported once by the caller.
+  std::vector<std::string>* warnings = nullptr;
+};
+
+AssertionResult verifyAssertion(const sema::Project& project, const AssertionEntry& entry,
+                                const VerifySettings& settings);
+
+// The result of an assertion that was not run because the user interrupted an earlier one.
+AssertionResult skippedAssertion(const AssertionEntry& entry);
+
+}  // namespace rc::cli

@@ -1,0 +1,757 @@
+// Gathering the finite instantiation (decisions.md §4). Levels, later overriding earlier:
+//   1. defaults: the Bounds defaults widened by the integer literals of the user's .rct files,
+//      constants take their initialiser (evaluated here) or their type's default;
+//   2. instantiations.csp under each request root (root, then csp-gen/ or csp-gen/timed/);
+//   3. the csp blocks of the assertion file (by timing);
+//   4. `with constant c of X set to v` (evaluated as RoboChart expressions);
+//   5. `--set NAME=VALUE` (VALUE is CSPM).
+// Every CSP source is loaded into one csp::Evaluator, which also holds the function bodies
+// that callFunction runs. Before loading, the evaluator is given what CSP text may use
+// without defining: core_nat & co. from level 1 and the literals of every enumeration
+// (`Pkg_Enum_Lit`, with `Pkg_Enum` the set of them).
+#include "semantics/instantiation.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <set>
+
+#include "csp/evaluator.h"
+#include "csp/parser.h"
+#include "semantics/evaluate.h"
+
+namespace rc::semantics {
+
+namespace {
+
+std::string mangle(const std::string& qualified) {
+  std::string out;
+  for (size_t k = 0; k < qualified.size(); ++k) {
+    if (qualified.compare(k, 2, "::") == 0) {
+      out.push_back('_');
+      ++k;
+    } else {
+      out.push_back(qualified[k]);
+    }
+  }
+  return out;
+}
+
+// An environment with no variables: constants' initialisers and `with` values.
+class NoVariables : public Environment {
+ public:
+  bool lookup(const ast::Decl*, Value&) override { return false; }
+  std::int64_t since(const ast::Decl*) override { return 0; }
+  std::int64_t sinceEntry(const ast::Decl*) override { return 0; }
+};
+
+// Visits every expression of an item tree (for the literal range) and every constant.
+struct ModelWalker {
+  std::function<void(const ast::Expr&)> onExpr;
+  std::function<void(const ast::VarDecl&)> onConst;
+
+  void expr(const ast::Expr* e) {
+    if (!e) return;
+    onExpr(*e);
+    for (const auto& op : e->ops) expr(op.get());
+    for (const auto& lb : e->lets) expr(lb.value.get());
+  }
+  void stmt(const ast::Stmt* s) {
+    if (!s) return;
+    expr(s->expr.get());
+    expr(s->comm.value.get());
+    if (s->comm.filter) expr(s->comm.filter->expr.get());
+    for (const auto& a : s->args) expr(a.get());
+    for (const auto& sel : s->lhs.selectors)
+      for (const auto& i : sel.index) expr(i.get());
+    for (const auto& c : s->children) stmt(c.get());
+  }
+  void item(const ast::Item* i) {
+    if (!i) return;
+    if (const auto* vl = ast::as<ast::VarList>(i)) {
+      for (const auto& v : vl->vars) item(v.get());
+    } else if (const auto* v = ast::as<ast::VarDecl>(i)) {
+      if (v->isConst) onConst(*v);
+      expr(v->init.get());
+    } else if (const auto* t = ast::as<ast::TransitionDecl>(i)) {
+      if (t->trigger) {
+        expr(t->trigger->value.get());
+        if (t->trigger->filter) expr(t->trigger->filter->expr.get());
+      }
+      expr(t->probability.get());
+      expr(t->deadline.get());
+      expr(t->condition.get());
+      stmt(t->action.get());
+    } else if (const auto* a = ast::as<ast::StateAction>(i)) {
+      stmt(a->body.get());
+    } else if (const auto* c = ast::as<ast::ConditionItem>(i)) {
+      expr(c->expr.get());
+    } else if (const auto* f = ast::as<ast::FunctionDecl>(i)) {
+      for (const auto& c : f->conditions) item(c.get());
+    }
+    if (const auto* c = dynamic_cast<const ast::ContainerDecl*>(i))
+      for (const auto& sub : c->items) item(sub.get());
+  }
+};
+
+struct BoundSlot {
+  const char* name;
+  std::int64_t Bounds::*lo;  // null for core_clock_type (its minimum is 0)
+  std::int64_t Bounds::*hi;
+};
+const BoundSlot kBoundSlots[] = {
+    {"core_nat", &Bounds::natMin, &Bounds::natMax},
+    {"core_int", &Bounds::intMin, &Bounds::intMax},
+    {"core_real", &Bounds::realMin, &Bounds::realMax},
+    {"core_clock_type", nullptr, &Bounds::clockMax},
+};
+
+csp::Value rangeSet(std::int64_t lo, std::int64_t hi) {
+  std::vector<csp::Value> v;
+  for (std::int64_t n = lo; n <= hi; ++n) v.push_back(csp::Value::integer(n));
+  return csp::Value::set(std::move(v));
+}
+
+}  // namespace
+
+struct Instantiation::Impl {
+  const sema::Model* model = nullptr;
+  // Scripts must outlive the evaluator that refers to them: declared first, destroyed last.
+  std::vector<std::unique_ptr<csp::Script>> scripts;
+  DiagnosticEngine cspDiags;  // the evaluator's own engine (also used at run time)
+  std::unique_ptr<csp::Evaluator> csp;
+  std::set<std::string, std::less<>> scriptNames;  // names some loaded CSP source defines
+
+  std::vector<const ast::VarDecl*> constants;  // in model order
+  std::map<const ast::Decl*, Value> overrides;  // levels 2–5
+  mutable std::map<const ast::Decl*, Value> values;
+  mutable std::set<const ast::Decl*> evaluating;
+  std::map<const ast::Decl*, std::string> origin;
+  std::vector<std::string> description;
+  const Instantiation* self = nullptr;
+
+  std::string where(SourceRange r) const {
+    if (!r.valid() || !model->sources) return "";
+    LineCol lc = model->sources->lineCol(r.file, r.begin);
+    return model->sources->path(r.file) + ":" + std::to_string(lc.line) + ":" + std::to_string(lc.column);
+  }
+
+  // The names RoboTool may give constant `c` in CSP: const_<container>_<c> for its own
+  // container and for every instance path that reaches that container through references
+  // (const_Pkg_Ctrl_stm_ref1_c) or through an interface it uses/requires/provides.
+  std::vector<std::string> cspNames(const ast::VarDecl& c) const {
+    std::vector<std::string> prefixes;
+    const ast::Item* container = model->parentOf(c);
+    if (container && container->kind == ast::ItemKind::VarList) container = model->parentOf(*container);
+    std::vector<const ast::Decl*> containers;
+    if (const auto* d = dynamic_cast<const ast::Decl*>(container)) containers.push_back(d);
+    // Containers that use the interface declaring `c`.
+    if (container && container->kind == ast::ItemKind::Interface) {
+      for (const auto& f : model->files)
+        for (const auto& it : f->items) forEachContainer(it.get(), [&](const ast::ContainerDecl& cd) {
+          for (const auto& sub : cd.items)
+            if (const auto* ir = ast::as<ast::InterfaceRef>(sub.get()))
+              if (model->target(ir->target) == container) containers.push_back(&cd);
+        });
+    }
+    for (const ast::Decl* d : containers) addPrefixes(d, prefixes, 0);
+    std::vector<std::string> names;
+    for (const std::string& p : prefixes) names.push_back("const_" + p + "_" + c.name.text);
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+    return names;
+  }
+
+  template <class F> static void forEachContainer(const ast::Item* i, F f) {
+    const auto* c = dynamic_cast<const ast::ContainerDecl*>(i);
+    if (!c) return;
+    f(*c);
+    for (const auto& sub : c->items) forEachContainer(sub.get(), f);
+  }
+
+  void addPrefixes(const ast::Decl* d, std::vector<std::string>& out, int depth) const {
+    auto qn = model->qualifiedName.find(d);
+    out.push_back(mangle(qn != model->qualifiedName.end() ? qn->second : d->name.text));
+    if (depth > 4) return;
+    for (const auto& f : model->files)
+      for (const auto& it : f->items) forEachContainer(it.get(), [&](const ast::ContainerDecl& cd) {
+        for (const auto& sub : cd.items)
+          if (const auto* r = ast::as<ast::ReferenceDecl>(sub.get()); r && model->target(r->target) == d) {
+            std::vector<std::string> outer;
+            addPrefixes(&cd, outer, depth + 1);
+            for (const std::string& p : outer) out.push_back(p + "_" + r->name.text);
+          }
+      });
+  }
+
+  void forward(size_t mark, DiagnosticEngine& diags) {
+    for (size_t k = mark; k < cspDiags.all().size(); ++k) diags.report(cspDiags.all()[k]);
+  }
+  std::string lastCspMessage(size_t mark) const {
+    if (cspDiags.all().size() > mark) return cspDiags.all().back().message;
+    return "the CSP evaluation failed";
+  }
+
+  void load(std::unique_ptr<csp::Script> script) {
+    for (const csp::Decl& d : script->decls) {
+      scriptNames.insert(d.name);
+      for (const std::string& n : d.names) scriptNames.insert(n);
+    }
+    csp->load(*script);
+    scripts.push_back(std::move(script));
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Conversions between RoboChart values and CSPM values.
+
+namespace {
+
+bool fromCsp(const csp::Value& v, const sema::Type* t, const ValueDomain& dom, Value& out, std::string& why);
+
+bool fromCspList(const std::vector<csp::Value>& items, const sema::Type* elem, const ValueDomain& dom,
+                 std::vector<Value>& out, std::string& why) {
+  for (const csp::Value& x : items) {
+    Value y;
+    if (!fromCsp(x, elem, dom, y, why)) return false;
+    out.push_back(std::move(y));
+  }
+  return true;
+}
+
+bool fromCsp(const csp::Value& v, const sema::Type* t, const ValueDomain& dom, Value& out, std::string& why) {
+  using sema::TypeKind;
+  auto wrong = [&]() {
+    why = "the CSP value " + csp::toString(v) + " is not a value of type " + sema::typeToString(t);
+    return false;
+  };
+  if (!t) return wrong();
+  switch (t->kind) {
+    case TypeKind::Nat:
+    case TypeKind::Int:
+    case TypeKind::Real:
+      if (!v.isInt()) return wrong();
+      out = t->kind == TypeKind::Real && dom.kind() == DomainKind::Concrete ? Value::real(static_cast<double>(v.num))
+                                                                          : Value::integer(v.num);
+      return true;
+    case TypeKind::Boolean:
+      if (!v.isBool()) return wrong();
+      out = Value::boolean(v.num != 0);
+      return true;
+    case TypeKind::Enum: {
+      const auto* e = ast::as<ast::EnumDecl>(t->decl);
+      if (!e || v.kind != csp::Value::Kind::Name) return wrong();
+      for (size_t k = 0; k < e->literals.size(); ++k)
+        if (enumLiteralEventName(e, static_cast<std::int64_t>(k), dom.model()) == v.text) {
+          out = Value::enumLiteral(e, static_cast<std::int64_t>(k));
+          return true;
+        }
+      return wrong();
+    }
+    case TypeKind::Given: {
+      Value g;
+      g.kind = ValueKind::Given;
+      g.decl = t->decl;
+      if (v.isInt()) {
+        g.i = v.num;
+      } else if (v.kind == csp::Value::Kind::Name) {
+        size_t us = v.text.rfind('_');
+        if (us == std::string::npos) return wrong();
+        g.i = std::atoll(v.text.c_str() + us + 1);
+      } else {
+        return wrong();
+      }
+      out = g;
+      return true;
+    }
+    case TypeKind::String:
+      if (v.kind == csp::Value::Kind::String) {
+        out = Value::string(v.text);
+        return true;
+      }
+      if (v.isSeq()) {
+        std::string s;
+        for (const csp::Value& c : v.items) {
+          if (!c.isInt()) return wrong();
+          s.push_back(static_cast<char>(c.num));
+        }
+        out = Value::string(s);
+        return true;
+      }
+      return wrong();
+    case TypeKind::Set: {
+      if (!v.isSet()) return wrong();
+      std::vector<Value> elems;
+      if (!fromCspList(v.items, t->args[0], dom, elems, why)) return false;
+      out = Value::set(std::move(elems));
+      return true;
+    }
+    case TypeKind::Seq: {
+      if (!v.isSeq()) return wrong();
+      std::vector<Value> elems;
+      if (!fromCspList(v.items, t->args[0], dom, elems, why)) return false;
+      out = Value::seq(std::move(elems));
+      return true;
+    }
+    case TypeKind::Product: {
+      if (v.kind != csp::Value::Kind::Tuple || v.items.size() != t->args.size()) return wrong();
+      std::vector<Value> elems;
+      for (size_t k = 0; k < v.items.size(); ++k) {
+        Value y;
+        if (!fromCsp(v.items[k], t->args[k], dom, y, why)) return false;
+        elems.push_back(std::move(y));
+      }
+      out = Value::tuple(std::move(elems));
+      return true;
+    }
+    case TypeKind::Record: {
+      const auto* r = ast::as<ast::RecordDecl>(t->decl);
+      if (!r) return wrong();
+      std::vector<Value> fields;
+      if (r->fields.size() == 1) {
+        Value y;
+        if (!fromCsp(v, dom.model().typeOf(*r->fields[0]), dom, y, why)) return false;
+        fields.push_back(std::move(y));
+      } else {
+        if (v.kind != csp::Value::Kind::Tuple || v.items.size() != r->fields.size()) return wrong();
+        for (size_t k = 0; k < v.items.size(); ++k) {
+          Value y;
+          if (!fromCsp(v.items[k], dom.model().typeOf(*r->fields[k]), dom, y, why)) return false;
+          fields.push_back(std::move(y));
+        }
+      }
+      out = Value::record(r, std::move(fields));
+      return true;
+    }
+    case TypeKind::Function:
+    case TypeKind::Relation: {
+      if (!v.isSet()) return wrong();
+      std::vector<Value> pairs;
+      for (const csp::Value& p : v.items) {
+        if (p.kind != csp::Value::Kind::Tuple || p.items.size() != 2) return wrong();
+        Value x, y;
+        if (!fromCsp(p.items[0], t->args[0], dom, x, why) || !fromCsp(p.items[1], t->args[1], dom, y, why)) return false;
+        pairs.push_back(Value::tuple({std::move(x), std::move(y)}));
+      }
+      out = Value::set(std::move(pairs));
+      return true;
+    }
+    case TypeKind::Unit:
+      out = Value::unit();
+      return true;
+    default:
+      return wrong();
+  }
+}
+
+bool toCsp(const Value& v, const sema::Model& model, csp::Value& out, std::string& why) {
+  auto list = [&](const std::vector<Value>& elems, std::vector<csp::Value>& items) {
+    for (const Value& e : elems) {
+      csp::Value c;
+      if (!toCsp(e, model, c, why)) return false;
+      items.push_back(std::move(c));
+    }
+    return true;
+  };
+  std::vector<csp::Value> items;
+  switch (v.kind) {
+    case ValueKind::Int: out = csp::Value::integer(v.i); return true;
+    case ValueKind::Real:
+      if (v.r != static_cast<double>(static_cast<std::int64_t>(v.r))) {
+        why = "the real value " + toSourceString(v) + " has no CSP spelling";
+        return false;
+      }
+      out = csp::Value::integer(static_cast<std::int64_t>(v.r));
+      return true;
+    case ValueKind::Bool: out = csp::Value::boolean(v.i != 0); return true;
+    case ValueKind::Enum:
+    case ValueKind::Given:
+      out = csp::Value::name(toEventString(v, model));
+      return true;
+    case ValueKind::Record:
+      if (v.elems.size() == 1) return toCsp(v.elems[0], model, out, why);
+      [[fallthrough]];
+    case ValueKind::Tuple:
+      if (!list(v.elems, items)) return false;
+      out = csp::Value::tuple(std::move(items));
+      return true;
+    case ValueKind::Set:
+      if (!list(v.elems, items)) return false;
+      out = csp::Value::set(std::move(items));
+      return true;
+    case ValueKind::Seq:
+      if (v.isString()) {
+        out = csp::Value::string(v.stringText());
+        return true;
+      }
+      if (!list(v.elems, items)) return false;
+      out = csp::Value::seq(std::move(items));
+      return true;
+    case ValueKind::Unit:
+      why = "no value";
+      return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+Instantiation::~Instantiation() = default;
+
+Value Instantiation::constant(const ast::Decl* constDecl) const {
+  if (auto it = impl_->values.find(constDecl); it != impl_->values.end()) return it->second;
+  if (auto it = impl_->overrides.find(constDecl); it != impl_->overrides.end()) return it->second;
+  const auto* v = ast::as<ast::VarDecl>(constDecl);
+  const sema::Type* type = v ? model().typeOf(*v) : nullptr;
+  Value result = domain_->defaultValue(type);
+  // Level 1: the initialiser, evaluated lazily (it may name other constants); a cycle or an
+  // evaluation failure leaves the default (instantiate reports it).
+  if (v && v->init && !impl_->evaluating.count(constDecl)) {
+    impl_->evaluating.insert(constDecl);
+    ExpressionEvaluator ev(*this);
+    NoVariables env;
+    Value init;
+    if (ev.evaluate(*v->init, env, init) == EvalStatus::Ok) result = domain_->coerce(type, std::move(init));
+    impl_->evaluating.erase(constDecl);
+  }
+  impl_->values[constDecl] = result;
+  return result;
+}
+
+EvalStatus Instantiation::callFunction(const ast::FunctionDecl* function, const std::vector<Value>& args,
+                                       Value& out, std::string* message) const {
+  const sema::Type* resultType = model().typeOf(*function);
+  auto qn = model().qualifiedName.find(function);
+  std::vector<std::string> names;
+  if (qn != model().qualifiedName.end()) names.push_back(mangle(qn->second));
+  names.push_back(function->name.text);
+  for (const std::string& name : names) {
+    if (!impl_->scriptNames.count(name)) continue;
+    std::vector<csp::Value> cargs;
+    std::string why;
+    for (const Value& a : args) {
+      csp::Value c;
+      if (!toCsp(a, model(), c, why)) {
+        if (message) *message = "calling " + function->name.text + ": " + why;
+        return EvalStatus::Error;
+      }
+      cargs.push_back(std::move(c));
+    }
+    size_t mark = impl_->cspDiags.all().size();
+    std::optional<csp::Value> r = impl_->csp->call(name, std::move(cargs), function->name.range);
+    if (!r) {
+      if (message) *message = "the CSP body of " + function->name.text + " failed: " + impl_->lastCspMessage(mark);
+      return EvalStatus::Error;
+    }
+    if (!fromCsp(*r, resultType, *domain_, out, why)) {
+      if (message) *message = "the CSP body of " + function->name.text + ": " + why;
+      return EvalStatus::Error;
+    }
+    return EvalStatus::Ok;
+  }
+  // No body: RoboTool's stub returns the result type's default ("0 in every case").
+  out = domain_->defaultValue(resultType);
+  return EvalStatus::Ok;
+}
+
+std::vector<std::string> Instantiation::describe() const { return impl_->description; }
+
+std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const InstantiationRequest& request,
+                                           DiagnosticEngine& diags) {
+  std::unique_ptr<Instantiation> inst(new Instantiation());
+  inst->impl_ = std::make_unique<Instantiation::Impl>();
+  Instantiation::Impl& impl = *inst->impl_;
+  impl.model = &model;
+  impl.self = inst.get();
+  impl.csp = std::make_unique<csp::Evaluator>(impl.cspDiags);
+
+  // Level 1: defaults, widened by the literals of the user's own files.
+  Bounds bounds;
+  std::int64_t maxLiteral = -1;
+  ModelWalker walker;
+  walker.onExpr = [&](const ast::Expr& e) {
+    if (e.kind != ast::ExprKind::IntLit) return;
+    errno = 0;
+    long long n = std::strtoll(e.text.c_str(), nullptr, 10);
+    if (errno != ERANGE) maxLiteral = std::max<std::int64_t>(maxLiteral, n);
+  };
+  walker.onConst = [&](const ast::VarDecl& v) { impl.constants.push_back(&v); };
+  for (const auto& f : model.files) {
+    if (model.isBuiltin(f.get()) || f->isAssertions) continue;
+    for (const auto& it : f->items) walker.item(it.get());
+  }
+  std::map<std::string, std::string> boundOrigin;
+  for (const BoundSlot& s : kBoundSlots) boundOrigin[s.name] = "default";
+  if (maxLiteral >= 0) {
+    // Integer literals are never negative (language.md §1), so the union is a range.
+    bounds.natMax = std::max(bounds.natMax, maxLiteral);
+    bounds.intMax = std::max(bounds.intMax, maxLiteral);
+    bounds.realMax = std::max(bounds.realMax, maxLiteral);
+    for (const char* n : {"core_nat", "core_int", "core_real"})
+      boundOrigin[n] = "default widened to the largest literal " + std::to_string(maxLiteral);
+  }
+
+  // What CSP text may use without defining it.
+  for (const BoundSlot& s : kBoundSlots)
+    impl.csp->define(s.name, rangeSet(s.lo ? bounds.*(s.lo) : 0, bounds.*(s.hi)));
+  impl.csp->define("core_boolean", csp::Value::set({csp::Value::boolean(false), csp::Value::boolean(true)}));
+  for (const auto& f : model.files)
+    for (const auto& it : f->items)
+      if (const auto* e = ast::as<ast::EnumDecl>(it.get())) {
+        std::vector<csp::Value> lits;
+        for (size_t k = 0; k < e->literals.size(); ++k) {
+          std::string n = enumLiteralEventName(e, static_cast<std::int64_t>(k), model);
+          impl.csp->define(n, csp::Value::name(n));
+          lits.push_back(csp::Value::name(n));
+        }
+        auto qn = model.qualifiedName.find(e);
+        if (qn != model.qualifiedName.end()) impl.csp->define(mangle(qn->second), csp::Value::set(std::move(lits)));
+      }
+
+  // Level 2: instantiations.csp under each root.
+  size_t mark = impl.cspDiags.all().size();
+  for (const std::string& root : request.roots) {
+    std::vector<std::filesystem::path> candidates = {std::filesystem::path(root) / "instantiations.csp"};
+    candidates.push_back(request.timed ? std::filesystem::path(root) / "csp-gen" / "timed" / "instantiations.csp"
+                                       : std::filesystem::path(root) / "csp-gen" / "instantiations.csp");
+    for (const auto& path : candidates) {
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(path, ec) || !model.sources) continue;
+      std::string err;
+      FileId id = model.sources->addFile(path.string(), &err);
+      if (id == kNoFile) {
+        diags.warning("INST1", {}, "cannot read " + path.string() + ": " + err);
+        continue;
+      }
+      auto script = std::make_unique<csp::Script>(csp::parseScript(id, model.sources->text(id), 0, impl.cspDiags));
+      impl.load(std::move(script));
+      impl.description.push_back("loaded " + path.string());
+    }
+  }
+  // Level 3: the csp blocks of the assertion file that apply to this semantics.
+  if (request.assertionsFile) {
+    for (const auto& it : request.assertionsFile->items) {
+      const auto* b = ast::as<ast::CspBlock>(it.get());
+      if (!b) continue;
+      if ((b->timing == ast::Timing::Timed && !request.timed) || (b->timing == ast::Timing::Untimed && request.timed))
+        continue;
+      auto script = std::make_unique<csp::Script>(
+          csp::parseScript(b->textRange.file, b->text, b->textRange.begin, impl.cspDiags));
+      impl.load(std::move(script));
+    }
+  }
+  impl.forward(mark, diags);
+
+  // The location of the (last) definition of a CSP name, for describe().
+  auto cspOrigin = [&](const std::string& name) -> std::string {
+    std::string at;
+    for (const auto& s : impl.scripts)
+      for (const csp::Decl& d : s->decls)
+        if (d.name == name) at = impl.where(d.nameRange);
+    return at.empty() ? "csp" : at;
+  };
+  auto cspValue = [&](const std::string& name) -> std::optional<csp::Value> {
+    size_t m = impl.cspDiags.all().size();
+    auto v = impl.csp->value(name);
+    impl.forward(m, diags);
+    return v;
+  };
+  auto setBound = [&](const BoundSlot& s, const csp::Value& v, const std::string& from, SourceRange at) {
+    if (!v.isSet() || v.items.empty() || !std::all_of(v.items.begin(), v.items.end(), [](const csp::Value& x) { return x.isInt(); })) {
+      diags.error("INST2", at, std::string(s.name) + " must be a non-empty set of integers, but it is " + csp::toString(v));
+      return;
+    }
+    std::int64_t lo = v.items.front().num, hi = v.items.back().num;
+    if (static_cast<std::uint64_t>(hi - lo) + 1 != v.items.size())
+      diags.warning("INST3", at, std::string(s.name) + " = " + csp::toString(v) + " is not a range; using {" +
+                                     std::to_string(lo) + ".." + std::to_string(hi) + "}");
+    if (s.lo) bounds.*(s.lo) = lo;
+    bounds.*(s.hi) = hi;
+    boundOrigin[s.name] = from;
+  };
+  for (const BoundSlot& s : kBoundSlots)
+    if (impl.scriptNames.count(s.name))
+      if (auto v = cspValue(s.name)) setBound(s, *v, cspOrigin(s.name), {});
+
+  // Level 5 for bounds (the domain must exist before any constant is evaluated).
+  struct SetItem {
+    std::string name;
+    std::optional<csp::Value> value;
+  };
+  std::vector<SetItem> sets;
+  for (const auto& [name, text] : request.sets) {
+    SetItem item{name, std::nullopt};
+    if (model.sources) {
+      FileId id = model.sources->addBuffer("<--set " + name + ">", text);
+      size_t m = impl.cspDiags.all().size();
+      csp::ExprPtr e = csp::parseExpression(id, model.sources->text(id), 0, impl.cspDiags);
+      if (e) item.value = impl.csp->evaluate(*e);
+      impl.forward(m, diags);
+    }
+    if (!item.value) {
+      diags.error("INST4", {}, "--set " + name + "=" + text + ": the value is not a CSPM expression that evaluates");
+      continue;
+    }
+    bool isBound = false;
+    for (const BoundSlot& s : kBoundSlots)
+      if (name == s.name) {
+        setBound(s, *item.value, "--set", {});
+        isBound = true;
+      }
+    if (name == "seqMaxLength" || name == "givenTypeSize") {
+      isBound = true;
+      if (!item.value->isInt() || item.value->num < 0 || item.value->num > 64) {
+        diags.error("INST4", {}, "--set " + name + " needs a small non-negative integer");
+      } else if (name == "seqMaxLength") {
+        bounds.seqMaxLength = static_cast<size_t>(item.value->num);
+      } else {
+        bounds.givenTypeSize = static_cast<size_t>(item.value->num);
+      }
+    }
+    if (!isBound) sets.push_back(std::move(item));
+  }
+  // The bounds are final: give CSP the final ranges where no CSP source defined them.
+  for (const BoundSlot& s : kBoundSlots)
+    if (!impl.scriptNames.count(s.name)) impl.csp->define(s.name, rangeSet(s.lo ? bounds.*(s.lo) : 0, bounds.*(s.hi)));
+  inst->domain_ = std::make_unique<ValueDomain>(request.domain, bounds, model);
+
+  for (const BoundSlot& s : kBoundSlots)
+    impl.description.push_back(std::string(s.name) + " = {" + std::to_string(s.lo ? bounds.*(s.lo) : 0) + ".." +
+                               std::to_string(bounds.*(s.hi)) + "} from " + boundOrigin[s.name]);
+
+  // Constants, levels 2–3: a CSP definition under one of RoboTool's names.
+  std::map<const ast::Decl*, std::vector<std::string>> names;
+  for (const ast::VarDecl* c : impl.constants) names[c] = impl.cspNames(*c);
+  for (const ast::VarDecl* c : impl.constants) {
+    for (const std::string& n : names[c]) {
+      if (!impl.scriptNames.count(n)) continue;
+      auto v = cspValue(n);
+      if (!v) continue;
+      Value val;
+      std::string why;
+      if (!fromCsp(*v, model.typeOf(*c), inst->domain(), val, why)) {
+        diags.error("INST5", c->name.range, "constant " + c->name.text + " (" + n + "): " + why);
+        continue;
+      }
+      impl.overrides[c] = val;
+      impl.origin[c] = n + " from " + cspOrigin(n);
+    }
+  }
+  // Level 5 before level 4: a --set value must survive the with clauses.
+  std::set<const ast::Decl*> setByCommandLine;
+  auto qualified = [&](const ast::Decl* d) {
+    auto it = model.qualifiedName.find(d);
+    return it != model.qualifiedName.end() ? it->second : d->name.text;
+  };
+  for (const SetItem& item : sets) {
+    std::vector<const ast::VarDecl*> matches;
+    for (const ast::VarDecl* c : impl.constants) {
+      const auto& ns = names[c];
+      if (std::find(ns.begin(), ns.end(), item.name) != ns.end()) matches.push_back(c);
+    }
+    if (matches.empty())
+      for (const ast::VarDecl* c : impl.constants)
+        if (qualified(c) == item.name) matches.push_back(c);
+    if (matches.empty())
+      for (const ast::VarDecl* c : impl.constants) {
+        std::string q = qualified(c);
+        if (q.size() > item.name.size() && q.compare(q.size() - item.name.size(), item.name.size(), item.name) == 0 &&
+            q.compare(q.size() - item.name.size() - 2, 2, "::") == 0)
+          matches.push_back(c);
+      }
+    if (matches.size() != 1) {
+      diags.error("INST6", {}, "--set " + item.name + ": " +
+                                   (matches.empty() ? std::string("no bound or constant has this name")
+                                                    : "ambiguous, it names " + qualified(matches[0]) + " and " +
+                                                          qualified(matches[1])));
+      continue;
+    }
+    Value val;
+    std::string why;
+    if (!fromCsp(*item.value, model.typeOf(*matches[0]), inst->domain(), val, why)) {
+      diags.error("INST5", {}, "--set " + item.name + ": " + why);
+      continue;
+    }
+    impl.overrides[matches[0]] = val;
+    impl.origin[matches[0]] = "--set " + item.name;
+    setByCommandLine.insert(matches[0]);
+  }
+  // Level 4: the assertion's with clauses.
+  if (request.with) {
+    for (const ast::WithParam& wp : *request.with) {
+      if (wp.isParameter) {
+        diags.warning("INST7", wp.range, "`with parameter " + wp.name.text + "` is not supported; it is ignored");
+        continue;
+      }
+      const ast::Decl* target = model.target(wp.name);
+      std::vector<const ast::VarDecl*> matches;
+      for (const ast::VarDecl* c : impl.constants) {
+        if (target ? c != target : c->name.text != wp.name.text) continue;
+        if (!target && !wp.owner.empty()) {
+          // Keep the constants whose RoboTool name mentions the owner (container or instance).
+          std::string owner = "_" + mangle(wp.owner.str()) + "_" + c->name.text;
+          const auto& ns = names[c];
+          if (!std::any_of(ns.begin(), ns.end(), [&](const std::string& n) {
+                return n.size() >= owner.size() && n.compare(n.size() - owner.size(), owner.size(), owner) == 0;
+              }))
+            continue;
+        }
+        matches.push_back(c);
+      }
+      if (target && matches.empty())
+        if (const auto* v = ast::as<ast::VarDecl>(target); v && v->isConst) matches.push_back(v);
+      if (matches.empty()) {
+        diags.error("INST8", wp.range, "with constant " + wp.name.text + ": no such constant");
+        continue;
+      }
+      if (matches.size() > 1) {
+        diags.error("INST8", wp.range, "with constant " + wp.name.text + ": ambiguous");
+        continue;
+      }
+      if (setByCommandLine.count(matches[0]) || !wp.value) continue;
+      ExpressionEvaluator ev(*inst);
+      NoVariables env;
+      Value val;
+      if (ev.evaluate(*wp.value, env, val) != EvalStatus::Ok) {
+        diags.error("INST9", ev.range().valid() ? ev.range() : wp.range, "with constant " + wp.name.text + ": " + ev.message());
+        continue;
+      }
+      const sema::Type* t = model.typeOf(*matches[0]);
+      val = inst->domain().coerce(t, std::move(val));
+      if (!inst->domain().contains(t, val))
+        diags.warning("INST10", wp.range, "with constant " + wp.name.text + ": the value " + toSourceString(val) +
+                                              " lies outside the finite type " + sema::typeToString(t));
+      impl.overrides[matches[0]] = val;
+      impl.origin[matches[0]] = "with clause at " + impl.where(wp.range);
+    }
+  }
+  // Level 1 for the rest (initialisers), and CSP gets the final values of every constant that
+  // no CSP source defines, so that function bodies see them.
+  for (const ast::VarDecl* c : impl.constants) {
+    if (!impl.overrides.count(c) && c->init) {
+      ExpressionEvaluator ev(*inst);
+      NoVariables env;
+      Value v;
+      if (ev.evaluate(*c->init, env, v) != EvalStatus::Ok)
+        diags.error("INST11", ev.range().valid() ? ev.range() : c->init->range,
+                    "the initial value of constant " + c->name.text + " does not evaluate: " + ev.message());
+      impl.origin[c] = "its initialiser";
+    }
+    Value v = inst->constant(c);
+    for (const std::string& n : names[c])
+      if (!impl.scriptNames.count(n)) {
+        csp::Value cv;
+        std::string why;
+        if (toCsp(v, model, cv, why)) impl.csp->define(n, cv);
+      }
+    impl.description.push_back(qualified(c) + " = " + toSourceString(v) + " from " +
+                               (impl.origin.count(c) ? impl.origin[c] : std::string("default")));
+  }
+  return inst;
+}
+
+}  // namespace rc::semantics

@@ -1,0 +1,439 @@
+// Values: construction, the total order, hashing, the two spellings and the state encoding.
+//
+// Records in event names: RoboTool represents a record as the tuple of its field values
+// (Types_defs.csp: `nametype Types_Direction = (core_real,core_real)`), so a record prints as
+// `(1, 2)`; a record with a single field prints as that field's value (CSPM has no 1-tuples).
+// Strings are sequences of character codes marked with `i = 1` (see value.h).
+#include "semantics/value.h"
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+
+namespace rc::semantics {
+
+Value Value::enumLiteral(const ast::Decl* enumDecl, std::int64_t index) {
+  Value v;
+  v.kind = ValueKind::Enum;
+  v.decl = enumDecl;
+  v.i = index;
+  return v;
+}
+
+Value Value::tuple(std::vector<Value> elems) {
+  Value v;
+  v.kind = ValueKind::Tuple;
+  v.elems = std::move(elems);
+  return v;
+}
+
+Value Value::record(const ast::Decl* recordDecl, std::vector<Value> fields) {
+  Value v;
+  v.kind = ValueKind::Record;
+  v.decl = recordDecl;
+  v.elems = std::move(fields);
+  return v;
+}
+
+Value Value::set(std::vector<Value> elems) {
+  std::sort(elems.begin(), elems.end());
+  elems.erase(std::unique(elems.begin(), elems.end()), elems.end());
+  Value v;
+  v.kind = ValueKind::Set;
+  v.elems = std::move(elems);
+  return v;
+}
+
+Value Value::seq(std::vector<Value> elems) {
+  Value v;
+  v.kind = ValueKind::Seq;
+  v.elems = std::move(elems);
+  return v;
+}
+
+Value Value::string(std::string_view text) {
+  std::vector<Value> chars;
+  chars.reserve(text.size());
+  for (unsigned char c : text) chars.push_back(integer(c));
+  Value v = seq(std::move(chars));
+  v.i = 1;
+  return v;
+}
+
+std::string Value::stringText() const {
+  std::string s;
+  for (const Value& c : elems) s.push_back(static_cast<char>(c.i));
+  return s;
+}
+
+namespace {
+
+bool isNumber(ValueKind k) { return k == ValueKind::Int || k == ValueKind::Real; }
+
+template <class T> int cmp3(T a, T b) { return a < b ? -1 : (b < a ? 1 : 0); }
+
+}  // namespace
+
+int compare(const Value& a, const Value& b) {
+  if (isNumber(a.kind) && isNumber(b.kind)) {
+    if (a.kind == ValueKind::Int && b.kind == ValueKind::Int) return cmp3(a.i, b.i);
+    return cmp3(a.asDouble(), b.asDouble());
+  }
+  if (a.kind != b.kind) return cmp3(static_cast<int>(a.kind), static_cast<int>(b.kind));
+  switch (a.kind) {
+    case ValueKind::Bool:
+    case ValueKind::Given:
+      return cmp3(a.i, b.i);
+    case ValueKind::Enum:
+      if (a.decl != b.decl) return std::less<const ast::Decl*>()(a.decl, b.decl) ? -1 : 1;
+      return cmp3(a.i, b.i);
+    case ValueKind::Record:
+      if (a.decl != b.decl) return std::less<const ast::Decl*>()(a.decl, b.decl) ? -1 : 1;
+      [[fallthrough]];
+    case ValueKind::Tuple:
+    case ValueKind::Set:
+    case ValueKind::Seq: {
+      size_t n = std::min(a.elems.size(), b.elems.size());
+      for (size_t k = 0; k < n; ++k)
+        if (int c = compare(a.elems[k], b.elems[k])) return c;
+      return cmp3(a.elems.size(), b.elems.size());
+    }
+    default:
+      return 0;
+  }
+}
+
+std::size_t hashValue(const Value& v) {
+  auto mix = [](std::size_t h, std::size_t x) { return h ^ (x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2)); };
+  // Int and Real that compare equal must hash equal: hash integral doubles as integers.
+  if (v.kind == ValueKind::Real) {
+    double d = v.r;
+    if (d == static_cast<double>(static_cast<std::int64_t>(d)))
+      return hashValue(Value::integer(static_cast<std::int64_t>(d)));
+    return mix(static_cast<std::size_t>(ValueKind::Real), std::hash<double>()(d));
+  }
+  std::size_t h = mix(static_cast<std::size_t>(v.kind), std::hash<std::int64_t>()(v.i));
+  h = mix(h, std::hash<const void*>()(v.decl));
+  for (const Value& e : v.elems) h = mix(h, hashValue(e));
+  return h;
+}
+
+namespace {
+
+std::string mangle(const std::string& qualified) {
+  std::string out;
+  for (size_t k = 0; k < qualified.size(); ++k) {
+    if (qualified.compare(k, 2, "::") == 0) {
+      out.push_back('_');
+      ++k;
+    } else {
+      out.push_back(qualified[k]);
+    }
+  }
+  return out;
+}
+
+std::string realText(double d) {
+  if (d == static_cast<double>(static_cast<std::int64_t>(d)) && d > -1e15 && d < 1e15)
+    return std::to_string(static_cast<std::int64_t>(d));
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", d);
+  // Shortest spelling that reads back to the same double.
+  for (int prec = 1; prec <= 17; ++prec) {
+    char probe[64];
+    std::snprintf(probe, sizeof probe, "%.*g", prec, d);
+    if (std::strtod(probe, nullptr) == d) return probe;
+  }
+  return buf;
+}
+
+const ast::EnumLiteralDecl* literalOf(const Value& v) {
+  const auto* e = ast::as<ast::EnumDecl>(v.decl);
+  if (!e || v.i < 0 || static_cast<size_t>(v.i) >= e->literals.size()) return nullptr;
+  return e->literals[static_cast<size_t>(v.i)].get();
+}
+
+void joinEvent(std::string& out, const std::vector<Value>& elems, const sema::Model& model) {
+  for (size_t k = 0; k < elems.size(); ++k) {
+    if (k) out += ", ";
+    out += toEventString(elems[k], model);
+  }
+}
+
+void joinSource(std::string& out, const std::vector<Value>& elems) {
+  for (size_t k = 0; k < elems.size(); ++k) {
+    if (k) out += ", ";
+    out += toSourceString(elems[k]);
+  }
+}
+
+}  // namespace
+
+std::string enumLiteralEventName(const ast::Decl* enumDecl, std::int64_t index, const sema::Model& model) {
+  const auto* e = ast::as<ast::EnumDecl>(enumDecl);
+  if (!e || index < 0 || static_cast<size_t>(index) >= e->literals.size()) return "?";
+  auto it = model.qualifiedName.find(enumDecl);
+  std::string enumName = it != model.qualifiedName.end() ? it->second : enumDecl->name.text;
+  return mangle(enumName) + "_" + e->literals[static_cast<size_t>(index)]->name.text;
+}
+
+std::string toEventString(const Value& v, const sema::Model& model) {
+  std::string out;
+  switch (v.kind) {
+    case ValueKind::Int: return std::to_string(v.i);
+    case ValueKind::Real: return realText(v.r);
+    case ValueKind::Bool: return v.i ? "true" : "false";
+    case ValueKind::Enum: return enumLiteralEventName(v.decl, v.i, model);
+    case ValueKind::Given: {
+      // RoboTool gives a given type no values; we name them `Pkg_T_0`, `Pkg_T_1`, ….
+      auto it = model.qualifiedName.find(v.decl);
+      std::string name = it != model.qualifiedName.end() ? it->second : (v.decl ? v.decl->name.text : "T");
+      return mangle(name) + "_" + std::to_string(v.i);
+    }
+    case ValueKind::Record:
+      if (v.elems.size() == 1) return toEventString(v.elems[0], model);
+      [[fallthrough]];
+    case ValueKind::Tuple:
+      out = "(";
+      joinEvent(out, v.elems, model);
+      return out + ")";
+    case ValueKind::Set:
+      out = "{";
+      joinEvent(out, v.elems, model);
+      return out + "}";
+    case ValueKind::Seq:
+      if (v.i == 1) {  // a string: CSPM string literal
+        return "\"" + v.stringText() + "\"";
+      }
+      out = "<";
+      joinEvent(out, v.elems, model);
+      return out + ">";
+    case ValueKind::Unit: return "";
+  }
+  return "?";
+}
+
+std::string toSourceString(const Value& v) {
+  std::string out;
+  switch (v.kind) {
+    case ValueKind::Int: return std::to_string(v.i);
+    case ValueKind::Real: {
+      std::string s = realText(v.r);
+      if (s.find_first_of(".en") == std::string::npos) s += ".0";
+      return s;
+    }
+    case ValueKind::Bool: return v.i ? "true" : "false";
+    case ValueKind::Enum: {
+      const ast::EnumLiteralDecl* lit = literalOf(v);
+      return lit ? v.decl->name.text + "::" + lit->name.text : "?";
+    }
+    case ValueKind::Given: return (v.decl ? v.decl->name.text : std::string("T")) + "#" + std::to_string(v.i);
+    case ValueKind::Tuple:
+      out = "(| ";
+      joinSource(out, v.elems);
+      return out + " |)";
+    case ValueKind::Record: {
+      const auto* r = ast::as<ast::RecordDecl>(v.decl);
+      out = (v.decl ? v.decl->name.text : std::string("R")) + "(| ";
+      for (size_t k = 0; k < v.elems.size(); ++k) {
+        if (k) out += ", ";
+        if (r && k < r->fields.size()) out += r->fields[k]->name.text + " = ";
+        out += toSourceString(v.elems[k]);
+      }
+      return out + " |)";
+    }
+    case ValueKind::Set:
+      out = "{";
+      joinSource(out, v.elems);
+      return out + "}";
+    case ValueKind::Seq:
+      if (v.i == 1) return "\"" + v.stringText() + "\"";
+      out = "<";
+      joinSource(out, v.elems);
+      return out + ">";
+    case ValueKind::Unit: return "()";
+  }
+  return "?";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Encoding
+
+namespace {
+
+void putVarint(std::uint64_t n, std::string& out) {
+  while (n >= 0x80) {
+    out.push_back(static_cast<char>((n & 0x7f) | 0x80));
+    n >>= 7;
+  }
+  out.push_back(static_cast<char>(n));
+}
+
+bool getVarint(std::string_view& bytes, std::uint64_t& n) {
+  n = 0;
+  for (int shift = 0; shift < 64; shift += 7) {
+    if (bytes.empty()) return false;
+    auto b = static_cast<unsigned char>(bytes.front());
+    bytes.remove_prefix(1);
+    n |= static_cast<std::uint64_t>(b & 0x7f) << shift;
+    if (!(b & 0x80)) return true;
+  }
+  return false;
+}
+
+std::uint64_t zigzag(std::int64_t n) {
+  return (static_cast<std::uint64_t>(n) << 1) ^ static_cast<std::uint64_t>(n >> 63);
+}
+std::int64_t unzigzag(std::uint64_t n) {
+  return static_cast<std::int64_t>(n >> 1) ^ -static_cast<std::int64_t>(n & 1);
+}
+
+struct Decoder {
+  const sema::Model* model;
+  bool concreteReals;
+  bool ok = true;
+
+  std::int64_t readSigned(std::string_view& b) {
+    std::uint64_t n = 0;
+    if (!getVarint(b, n)) ok = false;
+    return unzigzag(n);
+  }
+  std::uint64_t readUnsigned(std::string_view& b) {
+    std::uint64_t n = 0;
+    if (!getVarint(b, n)) ok = false;
+    return n;
+  }
+
+  Value read(const sema::Type* t, std::string_view& b) {
+    using sema::TypeKind;
+    if (!t || !ok) {
+      ok = false;
+      return Value::unit();
+    }
+    switch (t->kind) {
+      case TypeKind::Nat:
+      case TypeKind::Int:
+        return Value::integer(readSigned(b));
+      case TypeKind::Real: {
+        if (!concreteReals) return Value::integer(readSigned(b));
+        if (b.size() < 8) {
+          ok = false;
+          return Value::real(0);
+        }
+        double d;
+        std::memcpy(&d, b.data(), 8);
+        b.remove_prefix(8);
+        return Value::real(d);
+      }
+      case TypeKind::Boolean:
+        return Value::boolean(readUnsigned(b) != 0);
+      case TypeKind::Enum:
+        return Value::enumLiteral(t->decl, static_cast<std::int64_t>(readUnsigned(b)));
+      case TypeKind::Given: {
+        Value v;
+        v.kind = ValueKind::Given;
+        v.decl = t->decl;
+        v.i = static_cast<std::int64_t>(readUnsigned(b));
+        return v;
+      }
+      case TypeKind::String: {
+        std::uint64_t n = readUnsigned(b);
+        std::string s;
+        for (std::uint64_t k = 0; k < n && ok; ++k) s.push_back(static_cast<char>(readUnsigned(b)));
+        return Value::string(s);
+      }
+      case TypeKind::Set:
+      case TypeKind::Seq: {
+        std::uint64_t n = readUnsigned(b);
+        std::vector<Value> elems;
+        for (std::uint64_t k = 0; k < n && ok; ++k) elems.push_back(read(t->args[0], b));
+        if (t->kind == TypeKind::Seq) return Value::seq(std::move(elems));
+        Value v;  // already canonical: skip the sort
+        v.kind = ValueKind::Set;
+        v.elems = std::move(elems);
+        return v;
+      }
+      case TypeKind::Function:
+      case TypeKind::Relation: {
+        std::uint64_t n = readUnsigned(b);
+        std::vector<Value> elems;
+        for (std::uint64_t k = 0; k < n && ok; ++k) {
+          Value x = read(t->args[0], b);
+          Value y = read(t->args[1], b);
+          elems.push_back(Value::tuple({std::move(x), std::move(y)}));
+        }
+        Value v;
+        v.kind = ValueKind::Set;
+        v.elems = std::move(elems);
+        return v;
+      }
+      case TypeKind::Product: {
+        std::vector<Value> elems;
+        for (const sema::Type* a : t->args) elems.push_back(read(a, b));
+        return Value::tuple(std::move(elems));
+      }
+      case TypeKind::Record: {
+        const auto* r = ast::as<ast::RecordDecl>(t->decl);
+        if (!r || !model) {
+          ok = false;
+          return Value::unit();
+        }
+        std::vector<Value> fields;
+        for (const auto& f : r->fields) fields.push_back(read(model->typeOf(*f), b));
+        return Value::record(t->decl, std::move(fields));
+      }
+      case TypeKind::Unit:
+        return Value::unit();
+      default:
+        ok = false;
+        return Value::unit();
+    }
+  }
+};
+
+}  // namespace
+
+void encodeValue(const Value& v, std::string& out) {
+  switch (v.kind) {
+    case ValueKind::Int: putVarint(zigzag(v.i), out); return;
+    case ValueKind::Real: {
+      char buf[8];
+      std::memcpy(buf, &v.r, 8);
+      out.append(buf, 8);
+      return;
+    }
+    case ValueKind::Bool:
+    case ValueKind::Enum:
+    case ValueKind::Given:
+      putVarint(static_cast<std::uint64_t>(v.i), out);
+      return;
+    case ValueKind::Set:
+    case ValueKind::Seq:
+      putVarint(v.elems.size(), out);
+      if (v.kind == ValueKind::Seq && v.i == 1) {  // string: raw character codes
+        for (const Value& c : v.elems) putVarint(static_cast<std::uint64_t>(c.i) & 0xff, out);
+        return;
+      }
+      [[fallthrough]];
+    case ValueKind::Tuple:
+    case ValueKind::Record:
+      for (const Value& e : v.elems) encodeValue(e, out);
+      return;
+    case ValueKind::Unit: return;
+  }
+}
+
+Value decodeValue(const sema::Type* type, std::string_view& bytes, bool concreteReals) {
+  Decoder d{nullptr, concreteReals};
+  return d.read(type, bytes);
+}
+
+Value decodeValue(const sema::Type* type, std::string_view& bytes, bool concreteReals,
+                  const sema::Model& model, bool* ok) {
+  Decoder d{&model, concreteReals};
+  Value v = d.read(type, bytes);
+  if (ok) *ok = d.ok;
+  return v;
+}
+
+}  // namespace rc::semantics

@@ -1,0 +1,294 @@
+// `robochart verify` as a user runs it: usage errors, model errors, which assertions are run and
+// how they are named, the JSON of decisions.md §6, and — once the semantics engine is built —
+// verdicts and counter-examples on small machines.
+//
+// Needing the engine (they fail while src/semantics/system.cpp is the placeholder):
+// LoopIsDeadlockFreeInBoth, EndsTerminatesAndDeadlocksUntimed, NegatedAssertionHoldsWithWitness,
+// ReachabilityFindsTheFinalState, NotReachableFailsWithTheWitnessAsCounterExample,
+// MaxStatesStopsWithError, TimedOnlyAssertionHasOneResult.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli/run_command.h"
+
+namespace fs = std::filesystem;
+using rc::testing::runRobochart;
+
+namespace {
+
+using Files = std::vector<std::pair<std::string, std::string>>;
+
+struct TempProject {
+  fs::path dir;
+  explicit TempProject(const Files& files) {
+    dir = fs::temp_directory_path() / ("rc-verify-" + std::to_string(::getpid()) + "-" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (auto& [name, text] : files) std::ofstream(dir / name) << text;
+  }
+  ~TempProject() { fs::remove_all(dir); }
+  std::string path() const { return dir.string(); }
+};
+
+// Stdout only, stderr dropped (the shared helper's order of redirections merges them).
+rc::testing::CommandResult runStdout(const std::string& args) {
+  return runRobochart(args + " 2>/dev/null; exit_status=$?; exit $exit_status");
+}
+
+nlohmann::json verifyJson(const std::string& args, int* status = nullptr) {
+  auto r = runStdout("verify --format json " + args);
+  if (status) *status = r.status;
+  auto j = nlohmann::json::parse(r.output, nullptr, false);
+  EXPECT_FALSE(j.is_discarded()) << "not JSON:\n" << r.output;
+  return j;
+}
+
+const nlohmann::json* findAssertion(const nlohmann::json& report, const std::string& name) {
+  if (!report.contains("assertions")) return nullptr;
+  for (const auto& a : report["assertions"])
+    if (a["name"] == name) return &a;
+  return nullptr;
+}
+
+// Two small machines: Loop (one state, a triggered self-transition: deadlock-free, never
+// terminates) and Ends (reaches a final state on e: terminates).
+const char* kModel = R"(package p
+interface I { event e }
+stm Loop { uses I initial i0 state A { } transition t0 { from i0 to A } transition t1 { from A to A trigger e } }
+stm Ends { uses I initial i0 state A { } final F transition t0 { from i0 to A } transition t1 { from A to F trigger e } }
+)";
+
+const char* kAssertions = R"(import p::*
+assertion L1: p::Loop is deadlock-free.
+untimed assertion L2: p::Loop does not terminate.
+assertion E1: p::Ends terminates.
+untimed assertion E2: p::Ends is deadlock-free.
+untimed assertion E3: p::Ends is not deadlock-free.
+assertion R1: p::Ends::F is reachable in p::Ends.
+untimed assertion R2: p::Ends::F is not reachable in p::Ends.
+timed assertion T1: p::Loop is timelock-free.
+assertion T2: p::Loop is timelock-free.
+untimed assertion T3: p::Loop is timelock-free.
+assertion X1: p::Loop refines p::Ends.
+csp spec csp-begin
+P = STOP
+assert P :[deadlock free]
+assert P [T= P
+csp-end
+assertion X2: spec is deadlock-free.
+)";
+
+// --- usage and model errors (no engine needed) ---------------------------------------------
+
+TEST(VerifyCommand, UsageErrorsExitTwo) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  EXPECT_EQ(runRobochart("verify").status, 2);
+  EXPECT_EQ(runRobochart("verify /no/such/folder").status, 2);
+  EXPECT_EQ(runRobochart("verify " + p.path() + " --format xml").status, 2);
+  auto set = runRobochart("verify " + p.path() + " --set nonsense");
+  EXPECT_EQ(set.status, 2) << set.output;
+  EXPECT_NE(set.output.find("NAME=VALUE"), std::string::npos) << set.output;
+  auto mem = runRobochart("verify " + p.path() + " --max-memory lots");
+  EXPECT_EQ(mem.status, 2) << mem.output;
+  EXPECT_NE(mem.output.find("--max-memory"), std::string::npos) << mem.output;
+  auto only = runRobochart("verify " + p.path() + " --only NoSuchAssertion");
+  EXPECT_EQ(only.status, 2) << only.output;
+  EXPECT_NE(only.output.find("L1"), std::string::npos) << "the message lists the assertions:\n" << only.output;
+}
+
+TEST(VerifyCommand, ModelErrorsExitTwoWithDiagnostics) {
+  TempProject p(Files{{"m.rct", "stm S {\n  initial i0\n  state A { }\n  transition t0 { from i0 to Nowhere }\n}\n"}});
+  auto r = runRobochart("verify " + p.path());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find((p.dir / "m.rct").string() + ":4:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Nowhere"), std::string::npos) << r.output;
+  // With --format json, stdout is check's diagnostics object (decisions.md §2).
+  auto j = runStdout("verify --format json " + p.path());
+  EXPECT_EQ(j.status, 2);
+  auto parsed = nlohmann::json::parse(j.output, nullptr, false);
+  ASSERT_FALSE(parsed.is_discarded()) << j.output;
+  EXPECT_TRUE(parsed.contains("diagnostics")) << j.output;
+}
+
+TEST(VerifyCommand, NoAssertionsHoldsVacuously) {
+  TempProject p(Files{{"m.rct", kModel}});
+  int status = -1;
+  auto j = verifyJson(p.path(), &status);
+  EXPECT_EQ(status, 0);
+  EXPECT_TRUE(j["assertions"].empty());
+  EXPECT_EQ(j["summary"]["holds"], 0);
+}
+
+// --- which assertions, their names and the JSON shape (no engine needed) -------------------
+
+TEST(VerifyCommand, JsonHasEveryFieldOfDecisions6) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  int status = -1;
+  auto j = verifyJson(p.path(), &status);
+  ASSERT_TRUE(j.contains("assertions") && j.contains("summary")) << j.dump(2);
+  for (const char* key : {"holds", "fails", "unsupported", "error", "seconds"})
+    EXPECT_TRUE(j["summary"].contains(key)) << key;
+  std::vector<std::string> names;
+  for (const auto& a : j["assertions"]) {
+    names.push_back(a["name"]);
+    for (const char* key : {"name", "file", "line", "semantics", "verdict", "states", "transitions", "seconds",
+                            "message", "results", "counterexample"})
+      EXPECT_TRUE(a.contains(key)) << a["name"] << " lacks " << key;
+    const std::string verdict = a["verdict"];
+    EXPECT_TRUE(verdict == "holds" || verdict == "fails" || verdict == "unsupported" || verdict == "error") << verdict;
+    for (const auto& r : a["results"])
+      for (const char* key : {"semantics", "verdict", "states", "transitions", "seconds"})
+        EXPECT_TRUE(r.contains(key)) << a["name"] << " result lacks " << key;
+    if (verdict == "fails") {
+      const auto& c = a["counterexample"];
+      for (const char* key : {"semantics", "trace", "steps", "failure"}) EXPECT_TRUE(c.contains(key)) << key;
+    }
+  }
+  // File and source order, csp-block asserts named BLOCK#N where they stand.
+  const std::vector<std::string> expected{"L1", "L2", "E1", "E2", "E3", "R1", "R2", "T1", "T2", "T3",
+                                          "X1", "spec#1", "spec#2", "X2"};
+  EXPECT_EQ(names, expected);
+  const int total = j["summary"]["holds"].get<int>() + j["summary"]["fails"].get<int>() +
+                    j["summary"]["unsupported"].get<int>() + j["summary"]["error"].get<int>();
+  EXPECT_EQ(total, static_cast<int>(expected.size()));
+  EXPECT_EQ(status, 1) << "refinement is unsupported, so not every assertion holds";
+  EXPECT_EQ((*findAssertion(j, "L1"))["line"], 2);
+  EXPECT_EQ((*findAssertion(j, "L1"))["file"], (p.dir / "m.assertions").string());
+}
+
+TEST(VerifyCommand, RefinementAndCspProcessesAreUnsupported) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  auto j = verifyJson(p.path());
+  for (const char* name : {"X1", "spec#1", "spec#2", "X2"}) {
+    const auto* a = findAssertion(j, name);
+    ASSERT_NE(a, nullptr) << name;
+    EXPECT_EQ((*a)["verdict"], "unsupported") << name;
+    EXPECT_NE((*a)["message"].get<std::string>().find("part 2"), std::string::npos) << (*a)["message"];
+  }
+}
+
+TEST(VerifyCommand, SemanticsFollowTheTimingPrefix) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  auto j = verifyJson(p.path());
+  EXPECT_EQ((*findAssertion(j, "L1"))["semantics"], "both");
+  EXPECT_EQ((*findAssertion(j, "L1"))["results"].size(), 2u);
+  EXPECT_EQ((*findAssertion(j, "L1"))["results"][0]["semantics"], "untimed");
+  EXPECT_EQ((*findAssertion(j, "L1"))["results"][1]["semantics"], "timed");
+  EXPECT_EQ((*findAssertion(j, "L2"))["semantics"], "untimed");
+  EXPECT_EQ((*findAssertion(j, "L2"))["results"].size(), 1u);
+  EXPECT_EQ((*findAssertion(j, "T1"))["semantics"], "timed");
+  // Timelock freedom is timed only: an unprefixed one runs timed and says so, an untimed one is
+  // an error that explains why.
+  const auto& t2 = *findAssertion(j, "T2");
+  EXPECT_EQ(t2["semantics"], "timed");
+  EXPECT_EQ(t2["results"].size(), 1u);
+  EXPECT_NE(t2["message"].get<std::string>().find("timed semantics only"), std::string::npos) << t2["message"];
+  const auto& t3 = *findAssertion(j, "T3");
+  EXPECT_EQ(t3["verdict"], "error");
+  EXPECT_NE(t3["message"].get<std::string>().find("timed"), std::string::npos) << t3["message"];
+}
+
+TEST(VerifyCommand, AssertionsOptionSelectsFiles) {
+  TempProject p(Files{{"m.rct", kModel},
+                      {"a.assertions", "import p::*\nassertion A1: p::Loop is deadlock-free.\n"},
+                      {"b.assertions", "import p::*\nassertion B1: p::Ends terminates.\n"}});
+  auto j = verifyJson((p.dir / "m.rct").string() + " --assertions " + (p.dir / "b.assertions").string());
+  ASSERT_EQ(j["assertions"].size(), 1u) << j.dump(2);
+  EXPECT_EQ(j["assertions"][0]["name"], "B1");
+  auto all = verifyJson(p.path());
+  EXPECT_EQ(all["assertions"].size(), 2u);
+  auto only = verifyJson(p.path() + " --only B1");
+  ASSERT_EQ(only["assertions"].size(), 1u);
+  EXPECT_EQ(only["assertions"][0]["name"], "B1");
+}
+
+TEST(VerifyCommand, TextReportHasOneAlignedLinePerAssertionAndASummary) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  auto r = runStdout("verify " + p.path());
+  EXPECT_EQ(r.status, 1) << r.output;
+  // Names padded to the longest ("spec#1"), then the verdict, then (N states, S s).
+  EXPECT_NE(r.output.find("X1      unsupported  (0 states, "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("spec#2  unsupported  ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("verify: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("4 unsupported"), std::string::npos) << r.output;
+}
+
+// --- verdicts (need the semantics engine) ---------------------------------------------------
+
+TEST(VerifyCommand, LoopIsDeadlockFreeInBoth) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  auto j = verifyJson(p.path());
+  const auto& a = *findAssertion(j, "L1");
+  EXPECT_EQ(a["verdict"], "holds") << a.dump(2);
+  for (const auto& r : a["results"]) EXPECT_EQ(r["verdict"], "holds") << r.dump();
+  EXPECT_GT(a["states"].get<int>(), 0);
+  EXPECT_EQ((*findAssertion(j, "L2"))["verdict"], "holds");
+  int status = -1;
+  verifyJson(p.path() + " --only L1 L2", &status);
+  EXPECT_EQ(status, 0) << "every selected assertion holds";
+}
+
+TEST(VerifyCommand, EndsTerminatesAndDeadlocksUntimed) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  auto j = verifyJson(p.path());
+  EXPECT_EQ((*findAssertion(j, "E1"))["verdict"], "holds") << findAssertion(j, "E1")->dump(2);
+  // FDR's deadlock check counts termination as deadlock (decisions.md §5).
+  const auto& e2 = *findAssertion(j, "E2");
+  ASSERT_EQ(e2["verdict"], "fails") << e2.dump(2);
+  const auto& c = e2["counterexample"];
+  EXPECT_EQ(c["semantics"], "untimed");
+  ASSERT_FALSE(c["trace"].empty());
+  EXPECT_EQ(c["trace"][0], "p::Ends::e.in");
+  EXPECT_EQ(c["trace"].back(), "✓");
+  ASSERT_FALSE(c["steps"].empty());
+  EXPECT_TRUE(c["steps"][0]["configuration"].contains("p::Ends")) << c["steps"][0].dump();
+  EXPECT_FALSE(c["failure"].get<std::string>().empty());
+  auto text = runStdout("verify " + p.path() + " --only E2");
+  EXPECT_NE(text.output.find("p::Ends::e.in"), std::string::npos) << text.output;
+}
+
+TEST(VerifyCommand, NegatedAssertionHoldsWithWitness) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  auto j = verifyJson(p.path() + " --only E3");
+  EXPECT_EQ(j["assertions"][0]["verdict"], "holds") << j.dump(2);
+  auto text = runStdout("verify " + p.path() + " --only E3");
+  EXPECT_NE(text.output.find("witness"), std::string::npos) << text.output;
+}
+
+TEST(VerifyCommand, ReachabilityFindsTheFinalState) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  auto j = verifyJson(p.path() + " --only R1");
+  EXPECT_EQ(j["assertions"][0]["verdict"], "holds") << j.dump(2);
+}
+
+TEST(VerifyCommand, NotReachableFailsWithTheWitnessAsCounterExample) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  auto j = verifyJson(p.path() + " --only R2");
+  const auto& a = j["assertions"][0];
+  ASSERT_EQ(a["verdict"], "fails") << a.dump(2);
+  EXPECT_EQ(a["counterexample"]["trace"], nlohmann::json::array({"p::Ends::e.in"}));
+}
+
+TEST(VerifyCommand, TimedOnlyAssertionHasOneResult) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  auto j = verifyJson(p.path() + " --only T1 T2");
+  EXPECT_EQ((*findAssertion(j, "T1"))["verdict"], "holds") << j.dump(2);
+  EXPECT_EQ((*findAssertion(j, "T2"))["verdict"], "holds") << j.dump(2);
+}
+
+TEST(VerifyCommand, MaxStatesStopsWithError) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  int status = -1;
+  auto j = verifyJson(p.path() + " --only L1 --max-states 1", &status);
+  EXPECT_EQ(status, 1);
+  const auto& a = j["assertions"][0];
+  EXPECT_EQ(a["verdict"], "error") << a.dump(2);
+  EXPECT_NE(a["message"].get<std::string>().find("--max-states"), std::string::npos) << a["message"];
+}
+
+}  // namespace

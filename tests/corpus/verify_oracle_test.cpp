@@ -1,0 +1,163 @@
+// The corpus as the oracle of `robochart verify` (decisions.md §7): every assertion of every
+// robochart-tests folder is expected to hold, except refinement forms and assertions on csp
+// processes, which are `unsupported` until part 2. Documented exceptions live in
+// known-disagreements.tsv; an unlisted disagreement fails, and so does a listed one that now
+// agrees (the list must stay true). Prints a table of every assertion and its verdict.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "corpus/corpus_files.h"
+#include "sema/driver.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::set<std::string> kSkippedFolders{"robochart-fail", "robosim", "rc2rs-examples"};
+
+struct Listed {
+  std::string verdict, reason;
+  bool seen = false;
+};
+
+// (folder, assertion) → listed verdict and reason.
+std::map<std::pair<std::string, std::string>, Listed> readKnownDisagreements(std::vector<std::string>& problems) {
+  std::map<std::pair<std::string, std::string>, Listed> out;
+  std::ifstream in(fs::path(RC_SOURCE_DIR) / "tests/corpus/known-disagreements.tsv");
+  std::string line;
+  unsigned number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cols;
+    std::stringstream ss(line);
+    std::string col;
+    while (std::getline(ss, col, '\t')) cols.push_back(col);
+    if (cols.size() < 4) {
+      problems.push_back("known-disagreements.tsv:" + std::to_string(number) + ": expected 4 tab-separated columns");
+      continue;
+    }
+    out[{cols[0], cols[1]}] = Listed{cols[2], cols[3]};
+  }
+  return out;
+}
+
+// Names of the assertions of `folder` that may be `unsupported`: refinement forms, subjects
+// that are csp processes, and `assert` lines of csp blocks (named BLOCK#N).
+std::set<std::pair<std::string, std::string>> part2Assertions(const std::string& folder) {
+  std::set<std::pair<std::string, std::string>> out;
+  auto project = rc::sema::checkPaths({folder});
+  for (const auto& file : project->model.files) {
+    if (!file->isAssertions) continue;
+    const std::string& path = project->sources.path(file->id);
+    for (const auto& item : file->items) {
+      const auto* a = rc::ast::as<rc::ast::AssertionDecl>(item.get());
+      if (!a) continue;
+      using K = rc::ast::AssertionKind;
+      const bool refinement = a->assertionKind == K::Refines || a->assertionKind == K::DoesNotRefine ||
+                              a->assertionKind == K::Equals || a->assertionKind == K::NotEqual;
+      const rc::ast::Decl* subject = project->model.target(a->assertionKind == K::Reachable ? a->rhs : a->lhs);
+      if (refinement || (subject && subject->kind == rc::ast::ItemKind::CspBlock)) out.insert({path, a->name.text});
+    }
+  }
+  return out;
+}
+
+struct FolderRun {
+  int status = -1;
+  std::string out;
+};
+
+FolderRun verifyFolder(const std::string& folder) {
+  const std::string cmd = std::string(RC_ROBOCHART_BIN) + " verify '" + folder +
+                          "' --format json --max-states 2000000 --no-warnings 2>/dev/null";
+  FolderRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  return r;
+}
+
+TEST(VerifyOracle, EveryCorpusAssertionHoldsOrIsAKnownDisagreement) {
+  const fs::path root = rc::testing::corpusDir() / "robochart-tests";
+  if (!fs::is_directory(root)) GTEST_SKIP() << "corpus not found at " << root;
+  std::vector<std::string> problems;
+  auto listed = readKnownDisagreements(problems);
+  std::vector<fs::path> folders;
+  for (const auto& entry : fs::directory_iterator(root))
+    if (entry.is_directory() && !kSkippedFolders.count(entry.path().filename().string())) folders.push_back(entry.path());
+  std::sort(folders.begin(), folders.end());
+
+  std::string table = "folder                          assertion              semantics verdict      states     seconds  note\n";
+  std::map<std::string, int> counts;
+  for (const auto& folderPath : folders) {
+    const std::string folder = folderPath.filename().string();
+    const FolderRun run = verifyFolder(folderPath.string());
+    auto report = nlohmann::json::parse(run.out, nullptr, false);
+    if (report.is_discarded() || !report.contains("assertions") || run.status == 2 || run.status > 3) {
+      problems.push_back(folder + ": verify exited " + std::to_string(run.status) + " without a report:\n" +
+                         run.out.substr(0, 2000));
+      continue;
+    }
+    const auto part2 = part2Assertions(folderPath.string());
+    for (const auto& a : report["assertions"]) {
+      const std::string name = a["name"], verdict = a["verdict"], file = a["file"];
+      const bool isPart2 = part2.count({file, name}) || name.find('#') != std::string::npos;
+      const bool agrees = verdict == "holds" || (verdict == "unsupported" && isPart2);
+      ++counts[verdict];
+      std::string note;
+      auto it = listed.find({folder, name});
+      if (it != listed.end()) {
+        it->second.seen = true;
+        if (agrees) {
+          problems.push_back(folder + " " + name + ": listed in known-disagreements.tsv but now " + verdict +
+                             ", as expected: remove the row");
+          note = "LISTED BUT AGREES";
+        } else if (it->second.verdict != verdict) {
+          problems.push_back(folder + " " + name + ": listed as " + it->second.verdict + " but is now " + verdict +
+                             ": update the row");
+          note = "LISTED AS " + it->second.verdict;
+        } else {
+          note = "known: " + it->second.reason;
+        }
+      } else if (!agrees) {
+        problems.push_back(folder + " " + name + " (" + file + ":" + std::to_string(a["line"].get<int>()) +
+                           "): expected holds, got " + verdict +
+                           (a["message"].get<std::string>().empty() ? "" : " — " + a["message"].get<std::string>()));
+        note = "DISAGREES" + (a["message"].get<std::string>().empty() ? "" : ": " + a["message"].get<std::string>());
+      } else if (verdict == "unsupported") {
+        note = "part 2";
+      }
+      char line[256];
+      std::snprintf(line, sizeof line, "%-31s %-22s %-9s %-11s %10llu %8.2f  ", folder.c_str(), name.c_str(),
+                    a["semantics"].get<std::string>().c_str(), verdict.c_str(),
+                    static_cast<unsigned long long>(a["states"].get<std::uint64_t>()), a["seconds"].get<double>());
+      table += line + note.substr(0, 160) + "\n";
+    }
+  }
+  for (const auto& [key, row] : listed)
+    if (!row.seen)
+      problems.push_back(key.first + " " + key.second + ": listed in known-disagreements.tsv but not in the corpus report");
+  std::printf("%s\n", table.c_str());
+  std::printf("verdicts:");
+  for (const auto& [verdict, n] : counts) std::printf(" %s %d", verdict.c_str(), n);
+  std::printf("\n");
+  std::string all;
+  for (const auto& p : problems) all += "  " + p + "\n";
+  EXPECT_TRUE(problems.empty()) << problems.size() << " problem(s):\n" << all;
+}
+
+}  // namespace
