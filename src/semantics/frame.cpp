@@ -38,7 +38,10 @@ void encodeConfig(const Config& c, const Layout& layout, std::string& out) {
   for (const auto& stack : c.instances) {
     putVar(out, stack.size());
     for (const Frame& f : stack) {
-      if (&f != &stack.front()) putVar(out, f.def);
+      if (&f != &stack.front()) {
+        putVar(out, f.def);
+        putInt(out, f.caller);
+      }
       putInt(out, f.leaf);
       out.push_back(static_cast<char>(f.mode));
       putInt(out, f.transition);
@@ -78,6 +81,7 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c) {
     for (std::size_t k = 0; k < n; ++k) {
       Frame& f = stack[k];
       f.def = k == 0 ? base : static_cast<int>(getVar(in));
+      f.caller = k == 0 ? -1 : static_cast<int>(getInt(in));
       const MachineDef& def = *defs[f.def];
       f.leaf = static_cast<int>(getInt(in));
       auto modeByte = static_cast<unsigned char>(in.front());

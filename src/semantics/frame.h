@@ -39,6 +39,7 @@ struct Frame {
   int transition = kNone;  // Exiting / Action
   int exiting = kNone;     // Exiting
   int enterDepth = 0;      // Entering: depth of the first node entered by this transition
+  int caller = -1;         // an operation frame: the during thread (depth) below that called it, or -1 (main thread)
   Thread main;
   std::vector<Thread> during;              // per depth, when the def has during actions
   std::vector<std::int64_t> deadlines;     // remaining + 1; 0 = inactive

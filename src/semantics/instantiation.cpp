@@ -729,6 +729,8 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
       impl.origin[matches[0]] = "with clause at " + impl.where(wp.range);
     }
   }
+  // Initialisers evaluated while reading with clauses may have seen earlier overrides only.
+  impl.values.clear();
   // Level 1 for the rest (initialisers), and CSP gets the final values of every constant that
   // no CSP source defines, so that function bodies see them.
   for (const ast::VarDecl* c : impl.constants) {

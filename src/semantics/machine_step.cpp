@@ -27,6 +27,16 @@ class MachineStepper::Env final : public Environment {
       out = f.params[it->second];
       return true;
     }
+    // An operation reads the variables of the machine that called it (the same declaration,
+    // reached through a shared interface).
+    auto& stack = c_.instances[instance_];
+    for (std::size_t k = stack.size() - 1; k-- > 0;) {
+      const MachineDef& below = s_.defOf(stack[k]);
+      if (auto it = below.variableIndex.find(decl); it != below.variableIndex.end()) {
+        out = stack[k].vars[it->second];
+        return true;
+      }
+    }
     if (auto it = s_.setup_.sharedSlots.find(decl); it != s_.setup_.sharedSlots.end()) {
       out = c_.shared[it->second];
       return true;
@@ -104,10 +114,11 @@ std::vector<int> MachineStepper::pathOf(const Frame& f) const {
 
 // --- starting and settling ------------------------------------------------------------------
 
-void MachineStepper::start(Config& c, int instance, int def, std::vector<Value> params) {
+void MachineStepper::start(Config& c, int instance, int def, std::vector<Value> params, int caller) {
   const MachineDef& d = *(*setup_.defs)[def];
   Frame f;
   f.def = def;
+  f.caller = caller;
   f.leaf = d.topInitial;
   f.mode = Mode::AtPseudo;
   f.enterDepth = 0;
@@ -226,12 +237,20 @@ bool MachineStepper::assignName(Config& c, int instance, const QualifiedName& na
     f.vars[it->second] = v;
     return true;
   }
-  if (auto it = setup_.sharedSlots.find(d); it != setup_.sharedSlots.end()) {
-    c.shared[it->second] = v;
-    return true;
-  }
   if (auto it = def.paramIndex.find(d); it != def.paramIndex.end()) {
     f.params[it->second] = v;
+    return true;
+  }
+  auto& stack = c.instances[instance];
+  for (std::size_t k = stack.size() - 1; k-- > 0;) {
+    const MachineDef& below = defOf(stack[k]);
+    if (auto it = below.variableIndex.find(d); it != below.variableIndex.end()) {
+      stack[k].vars[it->second] = v;
+      return true;
+    }
+  }
+  if (auto it = setup_.sharedSlots.find(d); it != setup_.sharedSlots.end()) {
+    c.shared[it->second] = v;
     return true;
   }
   fail("'" + name.str() + "' is not a variable this machine can write", name.range);
@@ -328,8 +347,10 @@ bool MachineStepper::settle(Config& c, int instance) {
         return true;
       case Mode::Terminating:
         if (stack.size() > 1) {  // an operation returns to its caller
+          int caller = f.caller;
           stack.pop_back();
-          ++stack.back().main.pc;
+          if (caller < 0) ++stack.back().main.pc;
+          else ++stack.back().during[caller].pc;
           continue;
         }
         if (def.isOperation) f.mode = Mode::Done;  // an operation ends with ✓, no `terminate`
@@ -675,9 +696,25 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
       finish(next);
       return;
     }
-    case OpCode::CallDefined:
-      fail("calling a defined operation from a during action is not supported by the model checker yet", in.range);
+    case OpCode::CallDefined: {
+      // The operation runs on top of the machine; transitions of the machine can still
+      // interrupt it (moves() offers them), as they interrupt the rest of the during action.
+      if (c.instances[instance].size() > 16) {
+        fail("operation calls nest more than 16 deep (recursion is not supported)", in.range);
+        return;
+      }
+      Config next = c;
+      std::vector<Value> args;
+      for (const Expr* a : in.args) {
+        Value v;
+        if (!eval(next, instance, *a, v)) return;
+        args.push_back(std::move(v));
+      }
+      move.kind = MoveKind::Tau;
+      start(next, instance, in.operation, std::move(args), depth);
+      sink(move, next);
       return;
+    }
     case OpCode::Wait: {
       if (!setup_.timed || thread.wait > 0) return;
       Config probe = c;
@@ -714,6 +751,19 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
 void MachineStepper::moves(const Config& c, int instance, const Sink& sink) {
   const Frame& f = c.instances[instance].back();
   const MachineDef& def = defOf(f);
+  // An operation called from a during action can be interrupted by the transitions of the
+  // frames below it, which abandon the operation.
+  if (c.instances[instance].size() > 1 && f.caller >= 0) {
+    Config below = c;
+    auto& stack = below.instances[instance];
+    while (stack.size() > 1 && stack.back().caller >= 0) {
+      stack.pop_back();
+      const Frame& g = stack.back();
+      if (g.mode == Mode::Stable)
+        for (int n : pathOf(g))
+          for (int t : defOf(g).nodes[n].outgoing) offerTransition(below, instance, t, sink);
+    }
+  }
   switch (f.mode) {
     case Mode::AtPseudo: {
       for (int t : def.nodes[f.leaf].outgoing) offerTransition(c, instance, t, sink);

@@ -43,7 +43,9 @@ class MachineStepper {
   explicit MachineStepper(StepperSetup setup);
 
   // A fresh frame stack for a machine (or operation with argument values), settled.
-  void start(Config& c, int instance, int def, std::vector<Value> params);
+  // `caller`: for an operation, the during thread (depth) of the frame below that called it,
+  // or -1 when its main thread did.
+  void start(Config& c, int instance, int def, std::vector<Value> params, int caller = -1);
 
   using Sink = std::function<void(const LocalMove&, Config& next)>;
   // Every move of instance `instance` in `c`; `next` is `c` with the move applied (settled).

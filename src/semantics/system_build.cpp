@@ -65,7 +65,7 @@ class Builder {
     switch (target->kind) {
       case ItemKind::StateMachine:
       case ItemKind::Operation:
-        buildMachineSystem(*static_cast<const ContainerDecl*>(target));
+        buildMachineSystem(*static_cast<const ContainerDecl*>(target), enclosingController(element));
         break;
       case ItemKind::Controller:
         buildControllerSystem(*static_cast<const ControllerDecl*>(target));
@@ -168,8 +168,18 @@ class Builder {
         s_->instances[instance].calls[call.name] = addChannel(prefix_ + "::" + call.name, false, call.params);
   }
 
-  void buildMachineSystem(const ContainerDecl& machine) {
-    int def = compileDef(machine, prefix_, nullptr);
+  // A machine named through its controller (`C::stm_ref`, or a machine declared inside C) runs
+  // with the operations C defines.
+  const std::vector<const Decl*>* enclosingController(const Decl& element) {
+    const auto* ctrl = as<ControllerDecl>(model_.parentOf(element));
+    if (!ctrl) return nullptr;
+    auto* defined = new std::vector<const Decl*>(membersOf(model_, *ctrl).definedOps);
+    keepAlive_.emplace_back(defined);
+    return defined;
+  }
+
+  void buildMachineSystem(const ContainerDecl& machine, const std::vector<const Decl*>* defined) {
+    int def = compileDef(machine, prefix_, defined);
     if (!ok_) return;
     int inst = addInstance(prefix_, def);
     for (int d : reachableDefs(def))

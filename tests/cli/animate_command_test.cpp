@@ -1,6 +1,6 @@
 // `robochart animate` driven through a pipe, as a script would drive it.
 //
-// Needing the semantics engine (they fail while src/semantics/system.cpp is the placeholder):
+// These need the semantics engine of src/semantics/ (they failed against its placeholder):
 // ShowsConfigurationAndEnabledEvents, StepsUndoesAndPrintsTheTrace, EndOfInputQuits,
 // BadInputIsExplainedNotFatal.
 #include <gtest/gtest.h>

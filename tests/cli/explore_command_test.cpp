@@ -1,6 +1,6 @@
 // `robochart explore`: target names, usage errors, counts and the DOT drawing.
 //
-// Needing the semantics engine (they fail while src/semantics/system.cpp is the placeholder):
+// These need the semantics engine of src/semantics/ (they failed against its placeholder):
 // CountsStatesAndTransitions, WritesDot, RefusesLargeDotDrawings.
 #include <gtest/gtest.h>
 #include <unistd.h>

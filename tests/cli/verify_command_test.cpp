@@ -2,7 +2,7 @@
 // how they are named, the JSON of decisions.md §6, and — once the semantics engine is built —
 // verdicts and counter-examples on small machines.
 //
-// Needing the engine (they fail while src/semantics/system.cpp is the placeholder):
+// These need the semantics engine of src/semantics/ (they failed against its placeholder):
 // LoopIsDeadlockFreeInBoth, EndsTerminatesAndDeadlocksUntimed, NegatedAssertionHoldsWithWitness,
 // ReachabilityFindsTheFinalState, NotReachableFailsWithTheWitnessAsCounterExample,
 // MaxStatesStopsWithError, TimedOnlyAssertionHasOneResult.
