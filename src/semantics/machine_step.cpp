@@ -270,8 +270,21 @@ bool MachineStepper::assign(Config& c, int instance, const LValue& lhs, const Va
   std::vector<Value*> chain{&whole};
   for (const auto& sel : lhs.selectors) {
     Value* cur = chain.back();
-    if (!sel.isField || cur->kind != ValueKind::Record) {
-      fail("assignment to an element of a sequence or vector is not supported by the model checker yet", sel.range);
+    if (!sel.isField) {
+      // `a[i] = v`: sequences and vectors are indexed from 1; outside the sequence the
+      // statement blocks, like reading there does.
+      if (sel.index.size() != 1 || (cur->kind != ValueKind::Seq && cur->kind != ValueKind::Tuple)) {
+        fail("assignment to an element needs one index into a sequence or vector", sel.range);
+        return false;
+      }
+      Value i;
+      if (!eval(c, instance, *sel.index[0], i)) return false;
+      if (i.kind != ValueKind::Int || i.i < 1 || static_cast<std::size_t>(i.i) > cur->elems.size()) return false;
+      chain.push_back(&cur->elems[static_cast<std::size_t>(i.i - 1)]);
+      continue;
+    }
+    if (cur->kind != ValueKind::Record) {
+      fail("field assignment to a value that is not a record", sel.range);
       return false;
     }
     const auto* rec = as<RecordDecl>(cur->decl);
