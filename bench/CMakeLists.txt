@@ -7,3 +7,7 @@ target_compile_definitions(bench_frontend PRIVATE RC_CORPUS_DIR="${PROJECT_SOURC
 add_executable(bench_check check_bench.cpp)
 target_include_directories(bench_check PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_check PRIVATE rc_check benchmark::benchmark)
+
+add_executable(bench_semantics semantics_bench.cpp)
+target_include_directories(bench_semantics PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_semantics PRIVATE rc_semantics benchmark::benchmark)

@@ -16,4 +16,24 @@ for b in data["benchmarks"]:
         s = b["real_time"] / 1000.0
         print(f"check whole corpus: {s*1000:8.1f} ms for {int(b['projects'])} projects   (target < 500 ms: {0.5/s:.1f}x faster than the target)")
 PY
+"$build/bench/bench_semantics" --benchmark_format=json >"$out"
+python3 - "$out" <<'PY'
+import json, sys
+data = json.load(open(sys.argv[1]))
+print("semantics engine: N machines with counters 0..K in parallel (product state space)")
+for b in data["benchmarks"]:
+    if not b["name"].startswith("BM_ExploreCounters"):
+        continue
+    if b.get("error_occurred"):
+        print(f"  {b['name']}: ERROR {b.get('error_message', '')}")
+        continue
+    rate = b["states_per_cpu_s"]
+    bps = b["bytes_per_state"]
+    print(f"  N={int(b['N']):2d} K={int(b['K']):3d} {'timed  ' if b['timed'] else 'untimed'} D={int(b['D'])}: "
+          f"states {int(b['states'])} (expected {int(b['expected_states'])}), "
+          f"transitions {int(b['transitions'])} (expected {int(b['expected_transitions'])}), "
+          f"state vector {int(b['state_vector_bytes'])} B")
+    print(f"      {rate/1e6:6.3f} M states/s per CPU-s (target >= 2 M: {rate/2e6:.2f}x the target), "
+          f"{bps:5.1f} B/state visited set (target <= 32 B: {32/bps:.2f}x the target)")
+PY
 rm -f "$out"

@@ -1,6 +1,8 @@
 #include "check/state_store.h"
 
 #include <cassert>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace rc::check {
@@ -56,14 +58,15 @@ std::uint64_t hashBytes(std::string_view bytes) {
   return mix(h);
 }
 
-StateStore::StateStore(std::size_t fixedWidth) : fixedWidth_(fixedWidth), table_(kInitialSlots, 0) {
-  if (fixedWidth_ == 0) offsets_.push_back(0);
-}
+StateStore::StateStore(std::size_t fixedWidth) : fixedWidth_(fixedWidth), table_(kInitialSlots, 0) {}
 
 std::string_view StateStore::state(StateId id) const {
   if (fixedWidth_ > 0)
     return {stateChunks_[id >> kChunkShift].get() + (id & kChunkMask) * fixedWidth_, fixedWidth_};
-  return {arena_.data() + offsets_[id], offsets_[id + 1] - offsets_[id]};
+  const ArenaChunk& chunk = arenaChunks_[id >> kChunkShift];
+  const std::size_t k = id & kChunkMask;
+  const std::uint32_t begin = k == 0 ? 0 : chunk.ends[k - 1];
+  return {chunk.bytes.data() + begin, chunk.ends[k] - begin};
 }
 
 bool StateStore::equalsStored(StateId id, std::string_view state) const {
@@ -102,14 +105,32 @@ StateStore::InsertResult StateStore::insertHashed(std::string_view state, std::u
   table_[i] = (tag << 32) | (std::uint64_t{id} + 1);
   if ((id & kChunkMask) == 0) {
     parentChunks_.push_back(std::make_unique_for_overwrite<std::uint64_t[]>(kChunkStates));
-    if (fixedWidth_ > 0) stateChunks_.push_back(std::make_unique_for_overwrite<char[]>(kChunkStates * fixedWidth_));
+    if (fixedWidth_ > 0) {
+      stateChunks_.push_back(std::make_unique_for_overwrite<char[]>(kChunkStates * fixedWidth_));
+    } else {
+      std::size_t guess = 0;
+      if (!arenaChunks_.empty()) {
+        auto& full = arenaChunks_.back().bytes;
+        full.shrink_to_fit();  // no slack in full chunks
+        closedArenaBytes_ += full.capacity() + kChunkStates * sizeof(std::uint32_t);
+        guess = full.size() + full.size() / 8;
+      }
+      arenaChunks_.push_back({{}, std::make_unique_for_overwrite<std::uint32_t[]>(kChunkStates)});
+      arenaChunks_.back().bytes.reserve(guess);
+    }
   }
   parentChunks_.back()[id & kChunkMask] = (std::uint64_t{label} << 32) | parent;
   if (fixedWidth_ > 0) {
     std::memcpy(stateChunks_.back().get() + (id & kChunkMask) * fixedWidth_, state.data(), fixedWidth_);
   } else {
-    arena_.append(state.data(), state.size());
-    offsets_.push_back(arena_.size());
+    ArenaChunk& chunk = arenaChunks_.back();
+    if (chunk.bytes.size() + state.size() > std::numeric_limits<std::uint32_t>::max()) {
+      // 32-bit offsets: a chunk holds at most 4 GiB of states (256 KiB per state on average).
+      std::fprintf(stderr, "robochart: states of more than 256 KiB are not supported\n");
+      std::abort();
+    }
+    chunk.bytes.insert(chunk.bytes.end(), state.data(), state.data() + state.size());
+    chunk.ends[id & kChunkMask] = static_cast<std::uint32_t>(chunk.bytes.size());
   }
   ++size_;
   return {id, true};
@@ -135,8 +156,9 @@ std::vector<StateId> StateStore::pathFromRoot(StateId id) const {
 }
 
 std::size_t StateStore::memoryBytes() const {
-  return stateChunks_.size() * kChunkStates * fixedWidth_ + arena_.capacity() +
-         offsets_.capacity() * sizeof(std::uint64_t) +
+  std::size_t arena = closedArenaBytes_;
+  if (!arenaChunks_.empty()) arena += arenaChunks_.back().bytes.capacity() + kChunkStates * sizeof(std::uint32_t);
+  return stateChunks_.size() * kChunkStates * fixedWidth_ + arena +
          parentChunks_.size() * kChunkStates * sizeof(std::uint64_t) +
          table_.capacity() * sizeof(Slot);
 }

@@ -85,8 +85,14 @@ class StateStore {
   bool equalsStored(StateId id, std::string_view state) const;
   void grow();
 
-  // Per-state data lives in chunks of kChunkStates states, allocated whole: no doubling slack
-  // and no copying as the store grows.
+  // Layout. Per-state data lives in chunks of kChunkStates states, allocated whole: no
+  // doubling slack and no copying as the store grows. Per state:
+  //   - its bytes: fixed width, in stateChunks_ (width bytes); variable width, in the arena of
+  //     its chunk (its length), plus a 32-bit end offset within that arena (4 bytes);
+  //   - its parent id and label (8 bytes);
+  //   - its slot in the hash table (8 bytes at a load between 3/8 and 3/4).
+  // A chunk's arena grows while the chunk fills (reserved from the previous chunk's size) and
+  // is trimmed to its size once full, so only the last chunk has slack.
   static constexpr unsigned kChunkShift = 14;
   static constexpr std::size_t kChunkStates = std::size_t{1} << kChunkShift;
   static constexpr std::size_t kChunkMask = kChunkStates - 1;
@@ -97,8 +103,12 @@ class StateStore {
   std::size_t fixedWidth_;
   std::size_t size_ = 0;
   std::vector<std::unique_ptr<char[]>> stateChunks_;  // fixed width: kChunkStates states each
-  std::string arena_;                                 // variable width: all states, back to back
-  std::vector<std::uint64_t> offsets_;                // variable width: size()+1 entries
+  struct ArenaChunk {
+    std::vector<char> bytes;                   // the chunk's states, back to back
+    std::unique_ptr<std::uint32_t[]> ends;     // per state: end offset in `bytes`
+  };
+  std::vector<ArenaChunk> arenaChunks_;               // variable width
+  std::size_t closedArenaBytes_ = 0;                  // allocated by all chunks but the last
   std::vector<std::unique_ptr<std::uint64_t[]>> parentChunks_;
   std::vector<Slot> table_;
 };

@@ -104,6 +104,7 @@ class EvalWalk {
   EvalStatus applyLambda(const ast::Expr& lambda, const std::vector<Value>& args, const ast::Expr& at, Value& out);
   EvalStatus lambdaGraph(const ast::Expr& lambda, Value& out);
   EvalStatus binders(const ast::Expr& e, Value& out);
+  EvalStatus functionGraph(const ast::FunctionDecl& f, const ast::Expr& at, Value& out);
   EvalStatus index(const ast::Expr& e, Value& out);
   EvalStatus field(const ast::Expr& e, Value& out);
   EvalStatus recordLit(const ast::Expr& e, Value& out);
@@ -119,6 +120,8 @@ class EvalWalk {
   std::string& message_;
   SourceRange& range_;
   size_t depth_ = 0;
+  static constexpr std::size_t kMaxBinderSteps = std::size_t{1} << 18;
+  std::size_t steps_ = 0;  // binder assignments tried so far in this evaluation
 };
 
 EvalStatus ExpressionEvaluator::evaluate(const ast::Expr& e, Environment& env, Value& out) {
@@ -312,7 +315,7 @@ EvalStatus EvalWalk::name(const ast::Expr& e, Value& out) {
     return error("the variable " + e.name.str() + " is not in scope here", e);
   }
   if (ast::isa<ast::EnumLiteralDecl>(*d)) return enumLiteral(d, e, out);
-  if (ast::isa<ast::FunctionDecl>(*d)) return error("a function used as a value is not supported: " + e.name.str(), e);
+  if (const auto* f = ast::as<ast::FunctionDecl>(d)) return functionGraph(*f, e, out);
   return error("the name " + e.name.str() + " (" + ast::kindName(d->kind) + ") has no value", e);
 }
 
@@ -405,6 +408,17 @@ template <class F> EvalStatus EvalWalk::forEachBinding(const ast::Expr& e, F bod
     if (c->empty()) return EvalStatus::Ok;
     carriers.push_back(c);
   }
+  // Bounded work: the binders' product, and all binder steps of one evaluation together.
+  std::size_t combinations = 1;
+  for (const auto* c : carriers) {
+    combinations = combinations > kMaxBinderSteps / c->size() ? kMaxBinderSteps + 1 : combinations * c->size();
+    if (combinations > kMaxBinderSteps) break;
+  }
+  if (combinations > kMaxBinderSteps || steps_ + combinations > kMaxBinderSteps)
+    return error("the binders range over too many values (more than " + std::to_string(kMaxBinderSteps) +
+                     " in one evaluation)",
+                 e);
+  steps_ += combinations;
   size_t mark = impl_.scope.size();
   for (const ast::Binder& b : e.binders) {
     Binding bind;
@@ -523,6 +537,50 @@ EvalStatus EvalWalk::lambdaGraph(const ast::Expr& lambda, Value& out) {
     return EvalStatus::Ok;
   });
   if (s != EvalStatus::Ok) return s;
+  out = Value::set(std::move(pairs));
+  return EvalStatus::Ok;
+}
+
+// A user function used as a value (`override(addOne, {(| 0, 2 |)})`): its graph over the
+// carriers of its parameter types, one call per argument.
+EvalStatus EvalWalk::functionGraph(const ast::FunctionDecl& f, const ast::Expr& at, Value& out) {
+  auto file = model_.fileOf.find(&f);
+  if (file != model_.fileOf.end() && model_.isBuiltin(file->second))
+    return error("the toolkit function " + f.name.text + " cannot be used as a value", at);
+  if (f.params.empty()) return error("the function " + f.name.text + " has no parameters to form a graph", at);
+  std::vector<const std::vector<Value>*> carriers;
+  std::size_t combinations = 1;
+  for (const auto& p : f.params) {
+    std::string why;
+    const auto* c = dom_.carrier(model_.typeOf(*p), &why);
+    if (!c) return error("cannot use " + f.name.text + " as a value: " + why, at);
+    if (c->empty()) return out = Value::set({}), EvalStatus::Ok;
+    carriers.push_back(c);
+    combinations = combinations > kMaxBinderSteps / c->size() ? kMaxBinderSteps + 1 : combinations * c->size();
+  }
+  if (combinations > kMaxBinderSteps || steps_ + combinations > kMaxBinderSteps)
+    return error("the graph of " + f.name.text + " is too large", at);
+  steps_ += combinations;
+  std::vector<size_t> idx(carriers.size(), 0);
+  std::vector<Value> pairs;
+  for (bool more = true; more;) {
+    std::vector<Value> args;
+    for (size_t k = 0; k < carriers.size(); ++k) args.push_back((*carriers[k])[idx[k]]);
+    Value r;
+    std::string why;
+    EvalStatus s = inst_.callFunction(&f, args, r, &why);
+    if (s == EvalStatus::Error) return fail(s, why, at.range);
+    if (s == EvalStatus::Ok)
+      pairs.push_back(Value::tuple({args.size() == 1 ? args[0] : Value::tuple(args), std::move(r)}));
+    more = false;
+    for (size_t k = carriers.size(); k-- > 0;) {
+      if (++idx[k] < carriers[k]->size()) {
+        more = true;
+        break;
+      }
+      idx[k] = 0;
+    }
+  }
   out = Value::set(std::move(pairs));
   return EvalStatus::Ok;
 }

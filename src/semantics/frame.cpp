@@ -4,6 +4,8 @@ namespace rc::semantics {
 
 namespace {
 
+constexpr unsigned char kIdleBit = 0x80;  // in a frame's mode byte (Mode needs 3 bits)
+
 void putVar(std::string& out, std::uint64_t v) {
   while (v >= 0x80) {
     out.push_back(static_cast<char>((v & 0x7F) | 0x80));
@@ -33,33 +35,40 @@ std::int64_t getInt(std::string_view& in) {
 
 }  // namespace
 
-void encodeConfig(const Config& c, const Layout& layout, std::string& out) {
-  out.clear();
-  for (const auto& stack : c.instances) {
-    putVar(out, stack.size());
-    for (const Frame& f : stack) {
-      if (&f != &stack.front()) {
-        putVar(out, f.def);
-        putInt(out, f.caller);
-      }
-      putInt(out, f.leaf);
-      out.push_back(static_cast<char>(f.mode));
+void encodeStack(const std::vector<Frame>& stack, std::string& out) {
+  putVar(out, stack.size());
+  for (const Frame& f : stack) {
+    if (&f != &stack.front()) {
+      putVar(out, f.def);
+      putInt(out, f.caller);
+    }
+    putInt(out, f.leaf);
+    // Most frames are idle between moves (stable, nothing on the main thread): the mode
+    // byte's high bit says so and the five fields that then hold their defaults are left
+    // out. The bit is computed from the fields themselves, so the encoding stays canonical.
+    const bool idle = f.transition == kNone && f.exiting == kNone && f.enterDepth == 0 &&
+                      f.main.pc == kNoPc && f.main.wait == 0;
+    out.push_back(static_cast<char>(static_cast<unsigned char>(f.mode) | (idle ? kIdleBit : 0)));
+    if (!idle) {
       putInt(out, f.transition);
       putInt(out, f.exiting);
       putVar(out, f.enterDepth);
       putInt(out, f.main.pc);
       putVar(out, f.main.wait);
-      for (const Thread& t : f.during) {
-        putInt(out, t.pc);
-        putVar(out, t.wait);
-      }
-      for (auto d : f.deadlines) putVar(out, d);
-      for (auto k : f.clocks) putVar(out, k);
-      for (auto k : f.entryClocks) putVar(out, k);
-      for (const Value& v : f.vars) encodeValue(v, out);
-      for (const Value& v : f.params) encodeValue(v, out);
     }
+    for (const Thread& t : f.during) {
+      putInt(out, t.pc);
+      putVar(out, t.wait);
+    }
+    for (auto d : f.deadlines) putVar(out, d);
+    for (auto k : f.clocks) putVar(out, k);
+    for (auto k : f.entryClocks) putVar(out, k);
+    for (const Value& v : f.vars) encodeValue(v, out);
+    for (const Value& v : f.params) encodeValue(v, out);
   }
+}
+
+void encodeTail(const Config& c, const Layout& layout, std::string& out) {
   for (const Value& v : c.shared) encodeValue(v, out);
   for (std::size_t i = 0; i < c.buffers.size(); ++i) {
     const auto& b = c.buffers[i];
@@ -70,8 +79,17 @@ void encodeConfig(const Config& c, const Layout& layout, std::string& out) {
     out.push_back(static_cast<char>((c.clockResetSeen ? 1 : 0) | (c.clockReadBeforeReset ? 2 : 0)));
 }
 
-void decodeConfig(std::string_view in, const Layout& layout, Config& c) {
+void encodeConfig(const Config& c, const Layout& layout, std::string& out) {
+  out.clear();
+  for (const auto& stack : c.instances) encodeStack(stack, out);
+  encodeTail(c, layout, out);
+}
+
+void decodeConfig(std::string_view in, const Layout& layout, Config& c,
+                  std::vector<std::size_t>* segmentEnds) {
   const auto& defs = *layout.defs;
+  const std::size_t total = in.size();
+  if (segmentEnds) segmentEnds->clear();
   c.instances.resize(layout.baseDefs.size());
   for (std::size_t inst = 0; inst < c.instances.size(); ++inst) {
     auto& stack = c.instances[inst];
@@ -86,12 +104,19 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c) {
       f.leaf = static_cast<int>(getInt(in));
       auto modeByte = static_cast<unsigned char>(in.front());
       in.remove_prefix(1);
-      f.mode = static_cast<Mode>(modeByte);
-      f.transition = static_cast<int>(getInt(in));
-      f.exiting = static_cast<int>(getInt(in));
-      f.enterDepth = static_cast<int>(getVar(in));
-      f.main.pc = static_cast<int>(getInt(in));
-      f.main.wait = static_cast<std::int64_t>(getVar(in));
+      f.mode = static_cast<Mode>(modeByte & ~kIdleBit);
+      if (modeByte & kIdleBit) {
+        f.transition = kNone;
+        f.exiting = kNone;
+        f.enterDepth = 0;
+        f.main = Thread{};
+      } else {
+        f.transition = static_cast<int>(getInt(in));
+        f.exiting = static_cast<int>(getInt(in));
+        f.enterDepth = static_cast<int>(getVar(in));
+        f.main.pc = static_cast<int>(getInt(in));
+        f.main.wait = static_cast<std::int64_t>(getVar(in));
+      }
       f.during.resize(def.hasDuring ? def.maxDepth : 0);
       for (Thread& t : f.during) {
         t.pc = static_cast<int>(getInt(in));
@@ -105,21 +130,22 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c) {
       for (auto& x : f.entryClocks) x = static_cast<std::int64_t>(getVar(in));
       f.vars.resize(def.variables.size());
       for (std::size_t i = 0; i < f.vars.size(); ++i)
-        f.vars[i] = decodeValue(def.variableTypes[i], in, layout.concreteReals);
+        f.vars[i] = decodeValue(def.variableTypes[i], in, layout.concreteReals, *layout.model);
       f.params.resize(def.params.size());
       for (std::size_t i = 0; i < f.params.size(); ++i)
-        f.params[i] = decodeValue(def.paramTypes[i], in, layout.concreteReals);
+        f.params[i] = decodeValue(def.paramTypes[i], in, layout.concreteReals, *layout.model);
     }
+    if (segmentEnds) segmentEnds->push_back(total - in.size());
   }
   c.shared.resize(layout.sharedTypes.size());
   for (std::size_t i = 0; i < c.shared.size(); ++i)
-    c.shared[i] = decodeValue(layout.sharedTypes[i], in, layout.concreteReals);
+    c.shared[i] = decodeValue(layout.sharedTypes[i], in, layout.concreteReals, *layout.model);
   c.buffers.resize(layout.bufferTypes.size());
   for (std::size_t i = 0; i < c.buffers.size(); ++i) {
     bool full = !in.empty() && in.front() != 0;
     in.remove_prefix(1);
     if (full) {
-      if (layout.bufferTypes[i]) c.buffers[i] = decodeValue(layout.bufferTypes[i], in, layout.concreteReals);
+      if (layout.bufferTypes[i]) c.buffers[i] = decodeValue(layout.bufferTypes[i], in, layout.concreteReals, *layout.model);
       else c.buffers[i] = Value::unit();
     } else {
       c.buffers[i].reset();

@@ -61,13 +61,24 @@ struct Config {
 struct Layout {
   const std::vector<std::unique_ptr<MachineDef>>* defs = nullptr;
   std::vector<int> baseDefs;  // per instance: the def of its bottom frame
+  const sema::Model* model = nullptr;  // field types of records
   std::vector<const sema::Type*> sharedTypes;
   std::vector<const sema::Type*> bufferTypes;  // null: untyped event (the buffer holds a unit)
   bool concreteReals = false;
   bool trackClock = false;
 };
 
+// The encoding is the concatenation of one segment per instance (its frame stack) and a
+// tail (shared variables, buffers, clock flags), so a successor that differs from its source
+// in one instance only is encoded by re-encoding that instance's segment and the tail.
 void encodeConfig(const Config& c, const Layout& layout, std::string& out);
-void decodeConfig(std::string_view bytes, const Layout& layout, Config& c);
+// Appends the segment of one instance's frame stack.
+void encodeStack(const std::vector<Frame>& stack, std::string& out);
+// Appends the tail.
+void encodeTail(const Config& c, const Layout& layout, std::string& out);
+// Decodes into `c`, reusing its vectors. `segmentEnds` (optional) receives, per instance, the
+// offset just past its segment in `bytes`.
+void decodeConfig(std::string_view bytes, const Layout& layout, Config& c,
+                  std::vector<std::size_t>* segmentEnds = nullptr);
 
 }  // namespace rc::semantics

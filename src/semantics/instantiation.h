@@ -31,8 +31,10 @@ struct InstantiationRequest {
   // The assertion's `with` clauses (level 4); null: none.
   const std::vector<ast::WithParam>* with = nullptr;
   // `--set NAME=VALUE` pairs in command-line order (level 5). NAME: `core_nat`-style, a
-  // constant's qualified name or a unique suffix of it, or RoboTool's `const_…` form. VALUE is
-  // a CSPM expression (`{0..3}`, `2`, `true`).
+  // constant's qualified name or a unique suffix of it, or RoboTool's `const_…` form (element
+  // form `const_Pkg_Stm_c` or an instance form `const_Pkg_Ctrl_ref_c`); also `seqMaxLength` and
+  // `givenTypeSize`. VALUE is a CSPM expression (`{0..3}`, `2`, `true`); note that CSPM reads
+  // `{-` as the start of a comment, so negative ranges need a space: `{ -3..3}`.
   std::vector<std::pair<std::string, std::string>> sets;
   // Project root folders searched for instantiations.csp (level 2).
   std::vector<std::string> roots;
@@ -45,11 +47,14 @@ class Instantiation {
   const Bounds& bounds() const { return domain_->bounds(); }
   const sema::Model& model() const { return domain_->model(); }
 
-  // The value of a constant (a VarDecl with isConst), after every source.
+  // The value of a constant (a VarDecl with isConst), after every source. Also accepts a
+  // constant that `instantiate` did not see (returns its initialiser's value or default).
   Value constant(const ast::Decl* constDecl) const;
 
   // Calls a user function (ast::FunctionDecl) on argument values: its body from CSP (levels
-  // 2–3) or the default value of its result type. Blocked/Error with `message`.
+  // 2–3), a definition named `<pkg>_<name>` (RoboTool's spelling, `a::b` → `a_b`) or plainly
+  // `<name>`, or else the default value of its result type. Preconditions are not checked.
+  // Error with `message` when the CSP body fails or returns a value of the wrong type.
   EvalStatus callFunction(const ast::FunctionDecl* function, const std::vector<Value>& args,
                           Value& out, std::string* message) const;
 

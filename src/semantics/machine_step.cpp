@@ -14,10 +14,11 @@ using namespace ast;
 
 class MachineStepper::Env final : public Environment {
  public:
-  Env(MachineStepper& s, Config& c, int instance) : s_(s), c_(c), instance_(instance) {}
+  // Reads only: guards are evaluated on the configuration itself, never on a copy.
+  Env(MachineStepper& s, const Config& c, int instance) : s_(s), c_(c), instance_(instance) {}
 
   bool lookup(const Decl* decl, Value& out) override {
-    Frame& f = c_.instances[instance_].back();
+    const Frame& f = c_.instances[instance_].back();
     const MachineDef& def = s_.defOf(f);
     if (auto it = def.variableIndex.find(decl); it != def.variableIndex.end()) {
       out = f.vars[it->second];
@@ -42,13 +43,14 @@ class MachineStepper::Env final : public Environment {
       return true;
     }
     if (const auto* v = as<VarDecl>(decl); v && v->isConst) {
-      out = s_.setup_.instantiation->constant(decl);
+      auto alias = s_.setup_.constantAliases.find(decl);
+      out = s_.setup_.instantiation->constant(alias == s_.setup_.constantAliases.end() ? decl : alias->second);
       return true;
     }
     return false;
   }
   std::int64_t since(const Decl* clock) override {
-    Frame& f = c_.instances[instance_].back();
+    const Frame& f = c_.instances[instance_].back();
     const MachineDef& def = s_.defOf(f);
     if (clock == s_.setup_.observedClock && !c_.clockResetSeen) s_.readBeforeReset_ = true;
     if (!s_.setup_.timed) return 0;
@@ -57,7 +59,7 @@ class MachineStepper::Env final : public Environment {
   }
   std::int64_t sinceEntry(const Decl* state) override {
     if (!s_.setup_.timed) return 0;
-    Frame& f = c_.instances[instance_].back();
+    const Frame& f = c_.instances[instance_].back();
     const MachineDef& def = s_.defOf(f);
     auto it = def.nodeIndex.find(state);
     if (it == def.nodeIndex.end() || f.entryClocks.empty()) return 0;
@@ -66,8 +68,45 @@ class MachineStepper::Env final : public Environment {
 
  private:
   MachineStepper& s_;
-  Config& c_;
+  const Config& c_;
   int instance_;
+};
+
+// A scratch Config from the pool, holding a copy of `from` until it goes out of scope.
+class MachineStepper::Scratch {
+ public:
+  Scratch(MachineStepper& s, const Config& from, int instance) : s_(s) {
+    if (s_.scratchDepth_ == s_.scratchPool_.size()) {
+      s_.scratchPool_.emplace_back();
+      s_.scratchPool_.back().config = std::make_unique<Config>();
+    }
+    ScratchSlot& slot = s_.scratchPool_[s_.scratchDepth_++];
+    config_ = slot.config.get();
+    if (&from == s_.base_ && slot.generation == s_.baseGeneration_ && s_.baseGeneration_ != 0) {
+      // Only what a move of one instance can change differs from the base.
+      if (slot.dirty >= 0) config_->instances[slot.dirty] = from.instances[slot.dirty];
+      config_->shared = from.shared;
+      config_->buffers = from.buffers;
+      config_->clockResetSeen = from.clockResetSeen;
+      config_->clockReadBeforeReset = from.clockReadBeforeReset;
+    } else {
+      *config_ = from;  // copy-assignment: the slot's vectors keep their capacity
+    }
+    if (&from == s_.base_) {
+      slot.generation = s_.baseGeneration_;
+      slot.dirty = instance;
+    } else {
+      slot.generation = 0;
+    }
+  }
+  ~Scratch() { --s_.scratchDepth_; }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  Config& config() { return *config_; }
+
+ private:
+  MachineStepper& s_;
+  Config* config_;
 };
 
 MachineStepper::MachineStepper(StepperSetup setup)
@@ -91,6 +130,18 @@ bool MachineStepper::eval(Config& c, int instance, const Expr& e, Value& out, Ev
   EvalStatus st = evaluator_.evaluate(e, env, out);
   if (readBeforeReset_) c.clockReadBeforeReset = true;
   if (status) *status = st;
+  if (st == EvalStatus::Error) {
+    fail(evaluator_.message(), evaluator_.range().file != kNoFile ? evaluator_.range() : e.range);
+    return false;
+  }
+  return st == EvalStatus::Ok;
+}
+
+bool MachineStepper::evalConst(const Config& c, int instance, const Expr& e, Value& out, bool& readBeforeReset) {
+  Env env(*this, c, instance);
+  readBeforeReset_ = false;
+  EvalStatus st = evaluator_.evaluate(e, env, out);
+  if (readBeforeReset_) readBeforeReset = true;
   if (st == EvalStatus::Error) {
     fail(evaluator_.message(), evaluator_.range().file != kNoFile ? evaluator_.range() : e.range);
     return false;
@@ -150,8 +201,7 @@ void MachineStepper::becomeStable(Frame& f) {
   f.transition = kNone;
   f.exiting = kNone;
   if (def.hasDuring) {
-    std::vector<int> path = pathOf(f);
-    for (int n : path) {
+    for (int n = f.leaf; n != kNone; n = def.nodes[n].parent) {
       int depth = def.nodes[n].depth;
       if (depth >= f.enterDepth) f.during[depth] = Thread{def.nodes[n].during, 0};
     }
@@ -431,13 +481,14 @@ bool MachineStepper::settle(Config& c, int instance) {
 
 // --- guards and firing ----------------------------------------------------------------------
 
-bool MachineStepper::enabled(Config& c, int instance, const Frame& f, int transition) {
+bool MachineStepper::enabledConst(const Config& c, int instance, const Frame& f, int transition,
+                                  bool& readBeforeReset) {
   const MachineDef& def = defOf(f);
   const Transition& t = def.transitions[transition];
   if (t.conditionElse) {
     for (int u : def.nodes[t.source].outgoing) {
       if (u == transition || def.transitions[u].conditionElse) continue;
-      if (enabled(c, instance, f, u)) return false;
+      if (enabledConst(c, instance, f, u, readBeforeReset)) return false;
     }
     return true;
   }
@@ -446,7 +497,7 @@ bool MachineStepper::enabled(Config& c, int instance, const Frame& f, int transi
   // machine to stay deadlock-free, which only the weakening gives).
   if (t.clockCondition && !setup_.timed) return true;
   Value v;
-  if (!eval(c, instance, *t.condition, v)) return false;
+  if (!evalConst(c, instance, *t.condition, v, readBeforeReset)) return false;
   return v.isTrue();
 }
 
@@ -471,16 +522,20 @@ void MachineStepper::fire(Config& c, int instance, int transition) {
 }
 
 void MachineStepper::offerTransition(const Config& c, int instance, int transition, const Sink& sink) {
-  Config probe = c;
-  const Frame& f = probe.instances[instance].back();
+  const Frame& f = c.instances[instance].back();
   const MachineDef& def = defOf(f);
   const Transition& t = def.transitions[transition];
-  if (!enabled(probe, instance, f, transition)) return;
+  // The guard is probed on `c` itself; what probing records (a read of the observed clock
+  // before its reset) goes into every successor, as when a copy was probed.
+  bool readBeforeReset = false;
+  if (!enabledConst(c, instance, f, transition, readBeforeReset)) return;
   LocalMove move;
   move.def = f.def;
   move.index = t.event;
   auto emit = [&](const Value* input) {
-    Config next = probe;
+    Scratch nextScratch(*this, c, instance);
+    Config& next = nextScratch.config();
+    if (readBeforeReset) next.clockReadBeforeReset = true;
     if (input && t.inputVar && !assignName(next, instance, *t.inputVar, *input)) return;
     fire(next, instance, transition);
     sink(move, next);
@@ -517,7 +572,7 @@ void MachineStepper::offerTransition(const Config& c, int instance, int transiti
     case TriggerKind::Sync: {
       move.kind = MoveKind::Event;
       move.out = t.trigger == TriggerKind::Output;
-      if (!t.value || !eval(probe, instance, *t.value, move.value)) {
+      if (!t.value || !evalConst(c, instance, *t.value, move.value, readBeforeReset)) {
         if (!t.value) move.value = Value::unit();
         else return;
       }
@@ -539,7 +594,8 @@ void MachineStepper::mainMoves(const Config& c, int instance, const Sink& sink) 
   move.index = in.event;
   switch (in.op) {
     case OpCode::Output: {
-      Config next = c;
+      Scratch nextScratch(*this, c, instance);
+      Config& next = nextScratch.config();
       move.kind = MoveKind::Event;
       move.out = true;
       if (in.expr) {
@@ -557,7 +613,8 @@ void MachineStepper::mainMoves(const Config& c, int instance, const Sink& sink) 
       move.out = false;
       const sema::Type* type = def.events[in.event].type;
       if (!type) {
-        Config next = c;
+        Scratch nextScratch(*this, c, instance);
+        Config& next = nextScratch.config();
         move.value = Value::unit();
         ++top(next, instance).main.pc;
         settle(next, instance);
@@ -567,7 +624,8 @@ void MachineStepper::mainMoves(const Config& c, int instance, const Sink& sink) 
       const auto* values = carrierOf(type, in.range);
       if (!values) return;
       for (const Value& v : *values) {
-        Config next = c;
+        Scratch nextScratch(*this, c, instance);
+        Config& next = nextScratch.config();
         if (in.inputVar && !assignName(next, instance, *in.inputVar, v)) continue;
         move.value = v;
         ++top(next, instance).main.pc;
@@ -577,7 +635,8 @@ void MachineStepper::mainMoves(const Config& c, int instance, const Sink& sink) 
       return;
     }
     case OpCode::CallUndefined: {
-      Config next = c;
+      Scratch nextScratch(*this, c, instance);
+      Config& next = nextScratch.config();
       move.kind = MoveKind::Call;
       std::vector<Value> args;
       for (const Expr* a : in.args) {
@@ -593,12 +652,14 @@ void MachineStepper::mainMoves(const Config& c, int instance, const Sink& sink) 
     }
     case OpCode::Wait: {
       if (!setup_.timed || f.main.wait > 0) return;
-      Config probe = c;
+      Scratch probeScratch(*this, c, instance);
+      Config& probe = probeScratch.config();
       Value v;
       if (!eval(probe, instance, *in.expr, v) || v.kind != ValueKind::Set) return;
       move.kind = MoveKind::Tau;
       for (const Value& d : v.elems) {
-        Config next = probe;
+        Scratch nextScratch(*this, probe, instance);
+        Config& next = nextScratch.config();
         std::int64_t n = static_cast<std::int64_t>(d.asDouble());
         Frame& g = top(next, instance);
         if (n <= 0) {
@@ -666,7 +727,8 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
   };
   switch (in.op) {
     case OpCode::Output: {
-      Config next = c;
+      Scratch nextScratch(*this, c, instance);
+      Config& next = nextScratch.config();
       move.kind = MoveKind::Event;
       move.out = true;
       if (in.expr) {
@@ -681,7 +743,8 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
       move.kind = MoveKind::Event;
       const sema::Type* type = def.events[in.event].type;
       if (!type) {
-        Config next = c;
+        Scratch nextScratch(*this, c, instance);
+        Config& next = nextScratch.config();
         move.value = Value::unit();
         finish(next);
         return;
@@ -689,7 +752,8 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
       const auto* values = carrierOf(type, in.range);
       if (!values) return;
       for (const Value& v : *values) {
-        Config next = c;
+        Scratch nextScratch(*this, c, instance);
+        Config& next = nextScratch.config();
         if (in.inputVar && !assignName(next, instance, *in.inputVar, v)) continue;
         move.value = v;
         finish(next);
@@ -697,7 +761,8 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
       return;
     }
     case OpCode::CallUndefined: {
-      Config next = c;
+      Scratch nextScratch(*this, c, instance);
+      Config& next = nextScratch.config();
       move.kind = MoveKind::Call;
       std::vector<Value> args;
       for (const Expr* a : in.args) {
@@ -716,7 +781,8 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
         fail("operation calls nest more than 16 deep (recursion is not supported)", in.range);
         return;
       }
-      Config next = c;
+      Scratch nextScratch(*this, c, instance);
+      Config& next = nextScratch.config();
       std::vector<Value> args;
       for (const Expr* a : in.args) {
         Value v;
@@ -730,12 +796,14 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
     }
     case OpCode::Wait: {
       if (!setup_.timed || thread.wait > 0) return;
-      Config probe = c;
+      Scratch probeScratch(*this, c, instance);
+      Config& probe = probeScratch.config();
       Value v;
       if (!eval(probe, instance, *in.expr, v) || v.kind != ValueKind::Set) return;
       move.kind = MoveKind::Tau;
       for (const Value& d : v.elems) {
-        Config next = probe;
+        Scratch nextScratch(*this, probe, instance);
+        Config& next = nextScratch.config();
         Thread& t = top(next, instance).during[depth];
         std::int64_t n = static_cast<std::int64_t>(d.asDouble());
         if (n <= 0) {
@@ -749,7 +817,8 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
       return;
     }
     default: {
-      Config next = c;
+      Scratch nextScratch(*this, c, instance);
+      Config& next = nextScratch.config();
       Thread t = top(next, instance).during[depth];
       if (!execSilent(next, instance, t, in)) return;
       top(next, instance).during[depth] = t;
@@ -767,7 +836,8 @@ void MachineStepper::moves(const Config& c, int instance, const Sink& sink) {
   // An operation called from a during action can be interrupted by the transitions of the
   // frames below it, which abandon the operation.
   if (c.instances[instance].size() > 1 && f.caller >= 0) {
-    Config below = c;
+    Scratch belowScratch(*this, c, instance);
+    Config& below = belowScratch.config();
     auto& stack = below.instances[instance];
     while (stack.size() > 1 && stack.back().caller >= 0) {
       stack.pop_back();
@@ -781,14 +851,13 @@ void MachineStepper::moves(const Config& c, int instance, const Sink& sink) {
     case Mode::AtPseudo: {
       for (int t : def.nodes[f.leaf].outgoing) offerTransition(c, instance, t, sink);
       // Ancestors already entered (a junction inside an active composite) can still leave.
-      std::vector<int> path = pathOf(f);
-      for (std::size_t i = 1; i < path.size(); ++i)
-        if (def.nodes[path[i]].depth < f.enterDepth)
-          for (int t : def.nodes[path[i]].outgoing) offerTransition(c, instance, t, sink);
+      for (int n = def.nodes[f.leaf].parent; n != kNone; n = def.nodes[n].parent)
+        if (def.nodes[n].depth < f.enterDepth)
+          for (int t : def.nodes[n].outgoing) offerTransition(c, instance, t, sink);
       return;
     }
     case Mode::Stable: {
-      for (int n : pathOf(f))
+      for (int n = f.leaf; n != kNone; n = def.nodes[n].parent)
         for (int t : def.nodes[n].outgoing) offerTransition(c, instance, t, sink);
       for (std::size_t d = 0; d < f.during.size(); ++d) duringMoves(c, instance, static_cast<int>(d), sink);
       return;
@@ -800,7 +869,8 @@ void MachineStepper::moves(const Config& c, int instance, const Sink& sink) {
       return;
     case Mode::Terminating: {
       if (c.instances[instance].size() != 1 || def.isOperation) return;
-      Config next = c;
+      Scratch nextScratch(*this, c, instance);
+      Config& next = nextScratch.config();
       top(next, instance).mode = Mode::Done;
       LocalMove move;
       move.kind = MoveKind::Terminate;
@@ -842,14 +912,14 @@ bool MachineStepper::canTock(const Config& c, int instance) {
       }
       // A transition deadline `<{d}`: the trigger must happen within d units of the source
       // being entered while the transition is enabled (docs/semantics-notes.md).
-      Config probe = c;
+      bool ignored = false;  // probing records nothing here (the old code probed a copy)
       for (int n : pathOf(f))
         for (int ti : def.nodes[n].outgoing) {
           const Transition& t = def.transitions[ti];
           if (!t.deadline || f.entryClocks.empty()) continue;
           Value d;
-          if (!eval(probe, instance, *t.deadline, d)) continue;
-          if (enabled(probe, instance, f, ti) &&
+          if (!evalConst(c, instance, *t.deadline, d, ignored)) continue;
+          if (enabledConst(c, instance, f, ti, ignored) &&
               f.entryClocks[def.nodes[t.source].depth] >= static_cast<std::int64_t>(d.asDouble()))
             return false;
         }

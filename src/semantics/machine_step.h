@@ -36,6 +36,9 @@ struct StepperSetup {
   // Shared variables of the system: VarDecl → slot in Config::shared.
   std::map<const ast::Decl*, int> sharedSlots;
   const ast::Decl* observedClock = nullptr;
+  // A constant a machine requires through an interface, given its value by a constant of the
+  // same name declared in its controller: interface constant → controller constant.
+  std::map<const ast::Decl*, const ast::Decl*> constantAliases;
 };
 
 class MachineStepper {
@@ -47,9 +50,22 @@ class MachineStepper {
   // or -1 when its main thread did.
   void start(Config& c, int instance, int def, std::vector<Value> params, int caller = -1);
 
-  using Sink = std::function<void(const LocalMove&, Config& next)>;
+  // A non-owning callable: one indirect call per move, no allocation (std::function may).
+  using Sink = check::FunctionRef<void(const LocalMove&, Config& next)>;
   // Every move of instance `instance` in `c`; `next` is `c` with the move applied (settled).
+  // `next` is a scratch configuration of the stepper, valid only during the call: the sink
+  // may change it (e.g. its buffers) but must copy whatever it keeps. The sink must not call
+  // back into this stepper.
   void moves(const Config& c, int instance, const Sink& sink);
+
+  // Announces that `c` (until the next call, and unchanged until then) is the configuration
+  // whose moves are asked for: a scratch copy of it is then refreshed by copying only the
+  // instance a previous move changed, not every instance. Optional; moves() of any other
+  // Config copy it whole.
+  void beginState(const Config& c) {
+    base_ = &c;
+    ++baseGeneration_;
+  }
 
   // Applies the `next` half of an Event/Call move chosen by the system after it has been
   // offered (moves() already did it; this exists for documentation symmetry).
@@ -79,7 +95,6 @@ class MachineStepper {
   void becomeStable(Frame& f);
   void enterTarget(Config& c, int instance, int transition);
   void fire(Config& c, int instance, int transition);
-  bool enabled(Config& c, int instance, const Frame& f, int transition);
   void offerTransition(const Config& c, int instance, int transition, const Sink& sink);
   void duringMoves(const Config& c, int instance, int depth, const Sink& sink);
   void mainMoves(const Config& c, int instance, const Sink& sink);
@@ -88,7 +103,30 @@ class MachineStepper {
   bool assign(Config& c, int instance, const ast::LValue& lhs, const Value& v);
   bool assignName(Config& c, int instance, const ast::QualifiedName& name, const Value& v);
   bool eval(Config& c, int instance, const ast::Expr& e, Value& out, EvalStatus* status = nullptr);
+  // The same without changing `c`: `readBeforeReset` is set when the evaluation read the
+  // observed clock before its reset (what eval() records in c.clockReadBeforeReset). Guards
+  // are probed this way, with no copy of the configuration.
+  bool evalConst(const Config& c, int instance, const ast::Expr& e, Value& out, bool& readBeforeReset);
+  bool enabledConst(const Config& c, int instance, const Frame& f, int transition, bool& readBeforeReset);
   std::vector<int> pathOf(const Frame& f) const;  // leaf first
+
+  // Scratch configurations for moves, kept so that their vectors keep their capacity: a
+  // successor is built by copy-assigning into one (no allocation in steady state) instead of
+  // copy-constructing a fresh Config per move. Used in stack order (a move may build its
+  // successor from a probe that is itself a scratch), hence a pool indexed by depth.
+  class Scratch;
+  friend class Scratch;
+  struct ScratchSlot {
+    std::unique_ptr<Config> config;
+    // The slot equals *base_ (of generation `generation`) except for instance `dirty`, the
+    // shared variables, the buffers and the clock flags (all a move of one instance changes).
+    std::uint64_t generation = 0;  // 0: not a copy of the base
+    int dirty = -1;
+  };
+  std::vector<ScratchSlot> scratchPool_;
+  const Config* base_ = nullptr;
+  std::uint64_t baseGeneration_ = 0;
+  std::size_t scratchDepth_ = 0;
   void fail(const std::string& message, SourceRange range);
   const std::vector<Value>* carrierOf(const sema::Type* t, SourceRange where);
 

@@ -6,6 +6,7 @@
 #include "semantics/system.h"
 
 #include <algorithm>
+#include <span>
 
 #include "semantics/machine_step.h"
 #include "semantics/system_build.h"
@@ -23,13 +24,24 @@ class System final : public RoboChartSystem {
       : element_(element), s_(std::move(s)), inst_(inst), options_(options),
         stepper_(makeSetup()) {
     layout_.defs = &s_->defs;
+    layout_.model = &inst.model();
     for (const auto& in : s_->instances) layout_.baseDefs.push_back(in.def);
     for (const auto* v : s_->shared) layout_.sharedTypes.push_back(inst.model().typeOf(*v));
     layout_.bufferTypes = s_->bufferTypes;
     layout_.concreteReals = inst.domain().kind() == DomainKind::Concrete;
     layout_.trackClock = options.observedClock != nullptr;
     buildNames();
-    bindingCache_.resize(s_->instances.size());
+    int events = 0;
+    for (const auto& d : s_->defs) {
+      eventBase_.push_back(events);
+      events += static_cast<int>(d->events.size());
+    }
+    bindingCache_.assign(s_->instances.size(), std::vector<CachedBindings>(events));
+    moves_.resize(s_->instances.size());
+    for (const auto& in : s_->instances)
+      for (const auto& [name, bindings] : in.events)
+        for (const Binding& b : bindings) hasSync_ = hasSync_ || b.kind == Binding::Kind::Sync;
+    moveCount_.resize(s_->instances.size());
   }
 
   std::size_t eventCount() const override { return names_.size(); }
@@ -86,6 +98,7 @@ class System final : public RoboChartSystem {
     setup.timed = options_.timed;
     setup.sharedSlots = s_->sharedSlots;
     setup.observedClock = options_.observedClock;
+    setup.constantAliases = s_->constantAliases;
     return setup;
   }
 
@@ -107,9 +120,26 @@ class System final : public RoboChartSystem {
   MachineStepper stepper_;
   Layout layout_;
   std::vector<std::string> names_;
-  // (instance, def, event index) → bindings, resolved by name once.
-  std::vector<std::map<std::pair<int, int>, const std::vector<Binding>*>> bindingCache_;
+  // Per instance, indexed by eventBase_[def] + event index: the bindings, resolved by name
+  // on first use (a vector index per move instead of a map lookup).
+  struct CachedBindings {
+    bool resolved = false;
+    const std::vector<Binding>* bindings = nullptr;
+  };
+  std::vector<int> eventBase_;
+  std::vector<std::vector<CachedBindings>> bindingCache_;
   std::string scratch_;
+  // Reused across calls of forEachSuccessor so that their vectors keep their capacity: the
+  // decoded state, the moves of each instance (the first moveCount_[i] entries of moves_[i]
+  // are this state's), and a configuration combined from several moves.
+  Config current_;
+  std::vector<std::vector<Pending>> moves_;
+  std::vector<std::size_t> moveCount_;
+  Config combined_;
+  std::string baseSegments_;              // current_'s instances, encoded
+  std::vector<std::size_t> segmentEnds_;  // per instance: the end of its segment there
+  std::optional<Value> bufferSave_;
+  bool hasSync_ = false;  // some binding synchronises two instances
 };
 
 void System::buildNames() {
@@ -162,15 +192,14 @@ std::uint32_t System::eventId(int channel, bool out, const Value& v) const {
 }
 
 const std::vector<Binding>* System::bindingsOf(int instance, const LocalMove& m) {
-  auto key = std::make_pair(m.def, m.index);
-  auto& cache = bindingCache_[instance];
-  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  CachedBindings& cached = bindingCache_[instance][eventBase_[m.def] + m.index];
+  if (cached.resolved) return cached.bindings;
   const std::string& name = s_->defs[m.def]->events[m.index].name;
   const auto& events = s_->instances[instance].events;
   auto it = events.find(name);
-  const std::vector<Binding>* result = it == events.end() ? nullptr : &it->second;
-  cache[key] = result;
-  return result;
+  cached.bindings = it == events.end() ? nullptr : &it->second;
+  cached.resolved = true;
+  return cached.bindings;
 }
 
 int System::callChannel(int instance, const LocalMove& m) {
@@ -181,16 +210,35 @@ int System::callChannel(int instance, const LocalMove& m) {
 
 void System::forEachSuccessor(std::string_view state, check::SuccessorCallback callback) {
   if (state == kTerminatedState) return;
-  Config c = decode(state);
+  decodeConfig(state, layout_, current_);
+  const Config& c = current_;
+  // The instances' segments re-encoded from the decoded configuration, not taken from
+  // `state`: decoding is not always the inverse of encoding (decodeConfig reads records
+  // without their field types), and successors must stay exactly what encodeConfig gives.
+  baseSegments_.clear();
+  segmentEnds_.clear();
+  for (const auto& stack : c.instances) {
+    encodeStack(stack, baseSegments_);
+    segmentEnds_.push_back(baseSegments_.size());
+  }
+  stepper_.beginState(c);
   const int n = static_cast<int>(s_->instances.size());
-  std::vector<std::vector<Pending>> moves(n);
-  for (int i = 0; i < n; ++i)
-    stepper_.moves(c, i, [&](const LocalMove& m, Config& next) { moves[i].push_back({m, next}); });
 
   bool internal = false;
   auto emit = [&](check::Label label, const Config& next) {
     if (label == check::kTau) internal = true;
     encodeConfig(next, layout_, scratch_);
+    callback(label, scratch_);
+  };
+  // The same for a successor that differs from `c` only in instance `i` and the tail (what
+  // one instance's move changes): the other instances' segments are copied, encoded once.
+  auto emitLocal = [&](check::Label label, int i, const Config& next) {
+    if (label == check::kTau) internal = true;
+    const std::size_t begin = i == 0 ? 0 : segmentEnds_[i - 1];
+    scratch_.assign(baseSegments_.data(), begin);
+    encodeStack(next.instances[i], scratch_);
+    scratch_.append(baseSegments_.data() + segmentEnds_[i], segmentEnds_[n - 1] - segmentEnds_[i]);
+    encodeTail(next, layout_, scratch_);
     callback(label, scratch_);
   };
   // The state of instance `i` from `from`, everything else from `into` (shared variables a
@@ -202,92 +250,134 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
     into.clockResetSeen = into.clockResetSeen || from.clockResetSeen;
     into.clockReadBeforeReset = into.clockReadBeforeReset || from.clockReadBeforeReset;
   };
-
-  int terminating = 0;
-  for (int i = 0; i < n; ++i) {
-    for (const Pending& p : moves[i]) {
-      const LocalMove& m = p.move;
-      switch (m.kind) {
-        case MoveKind::Tau:
-          emit(check::kTau, p.next);
-          break;
-        case MoveKind::Terminate:
-          break;
-        case MoveKind::Call: {
-          int ch = callChannel(i, m);
-          if (ch == kNone) {
-            emit(check::kTau, p.next);
-            break;
-          }
-          std::uint32_t id = eventId(ch, false, m.value);
-          if (id != UINT32_MAX) emit(id, p.next);
-          break;
-        }
-        case MoveKind::Event: {
-          const auto* bindings = bindingsOf(i, m);
-          if (!bindings || bindings->empty()) {  // unconnected: the machine does it alone
-            emit(check::kTau, p.next);
-            break;
-          }
-          for (const Binding& b : *bindings) {
-            switch (b.kind) {
-              case Binding::Kind::Visible: {
-                std::uint32_t id = eventId(b.channel, m.out, m.value);
-                if (id != UINT32_MAX) emit(id, p.next);
-                break;
-              }
-              case Binding::Kind::Hidden:
-                emit(check::kTau, p.next);
-                break;
-              case Binding::Kind::Sync: {
-                if (b.peer <= i && b.peer != i) break;  // each pair once, from the lower instance
-                for (const Pending& q : moves[b.peer]) {
-                  if (q.move.kind != MoveKind::Event || q.move.out == m.out || q.move.value != m.value) continue;
-                  if (s_->defs[q.move.def]->events[q.move.index].name != b.peerEvent) continue;
-                  Config next = p.next;
-                  merge(next, q.next, b.peer);
-                  emit(check::kTau, next);
-                }
-                break;
-              }
-              case Binding::Kind::AsyncSend: {
-                if (!m.out) break;
-                Config next = p.next;
-                next.buffers[b.buffer] = m.value;  // one place, overwriting
-                emit(check::kTau, next);
-                break;
-              }
-              case Binding::Kind::AsyncReceive: {
-                if (m.out || !c.buffers[b.buffer] || *c.buffers[b.buffer] != m.value) break;
-                Config next = p.next;
-                next.buffers[b.buffer].reset();
-                emit(check::kTau, next);
-                break;
-              }
-            }
-          }
-          break;
-        }
-      }
+  // This state's stored moves of instance i.
+  auto moves = [&](int i) { return std::span<const Pending>(moves_[i].data(), moveCount_[i]); };
+  auto keep = [&](int i, const LocalMove& m, const Config& next) {
+    auto& list = moves_[i];
+    std::size_t& count = moveCount_[i];
+    if (count == list.size()) {
+      list.push_back({m, next});
+    } else {  // copy-assign into an old entry: its vectors keep their capacity
+      list[count].move = m;
+      list[count].next = next;
     }
-    for (const Pending& p : moves[i])
-      if (p.move.kind == MoveKind::Terminate) {
-        ++terminating;
+    ++count;
+  };
+
+  // The transitions one move of instance `i` gives, in binding order. `next` may be changed
+  // temporarily (buffers) but is left as it was.
+  auto emitMove = [&](int i, const LocalMove& m, Config& next) {
+    switch (m.kind) {
+      case MoveKind::Tau:
+        emitLocal(check::kTau, i, next);
+        break;
+      case MoveKind::Terminate:
+        break;
+      case MoveKind::Call: {
+        int ch = callChannel(i, m);
+        if (ch == kNone) {
+          emitLocal(check::kTau, i, next);
+          break;
+        }
+        std::uint32_t id = eventId(ch, false, m.value);
+        if (id != UINT32_MAX) emitLocal(id, i, next);
         break;
       }
+      case MoveKind::Event: {
+        const auto* bindings = bindingsOf(i, m);
+        if (!bindings || bindings->empty()) {  // unconnected: the machine does it alone
+          emitLocal(check::kTau, i, next);
+          break;
+        }
+        for (const Binding& b : *bindings) {
+          switch (b.kind) {
+            case Binding::Kind::Visible: {
+              std::uint32_t id = eventId(b.channel, m.out, m.value);
+              if (id != UINT32_MAX) emitLocal(id, i, next);
+              break;
+            }
+            case Binding::Kind::Hidden:
+              emitLocal(check::kTau, i, next);
+              break;
+            case Binding::Kind::Sync: {
+              if (b.peer <= i && b.peer != i) break;  // each pair once, from the lower instance
+              for (const Pending& q : moves(b.peer)) {
+                if (q.move.kind != MoveKind::Event || q.move.out == m.out || q.move.value != m.value) continue;
+                if (s_->defs[q.move.def]->events[q.move.index].name != b.peerEvent) continue;
+                combined_ = next;
+                merge(combined_, q.next, b.peer);
+                emit(check::kTau, combined_);
+              }
+              break;
+            }
+            case Binding::Kind::AsyncSend: {
+              if (!m.out) break;
+              // One place, overwriting; the buffer is put back for the next binding.
+              std::swap(next.buffers[b.buffer], bufferSave_);
+              next.buffers[b.buffer] = m.value;
+              emitLocal(check::kTau, i, next);
+              std::swap(next.buffers[b.buffer], bufferSave_);
+              break;
+            }
+            case Binding::Kind::AsyncReceive: {
+              if (m.out || !c.buffers[b.buffer] || *c.buffers[b.buffer] != m.value) break;
+              std::swap(next.buffers[b.buffer], bufferSave_);
+              next.buffers[b.buffer].reset();
+              emitLocal(check::kTau, i, next);
+              std::swap(next.buffers[b.buffer], bufferSave_);
+              break;
+            }
+          }
+        }
+        break;
+      }
+    }
+  };
+
+  int terminating = 0;
+  if (!hasSync_) {
+    // No synchronisation between instances: every move is emitted as the stepper makes it,
+    // from its scratch configuration, in the same order as below. Only `terminate` moves are
+    // kept (termination synchronises all instances).
+    for (int i = 0; i < n; ++i) {
+      moveCount_[i] = 0;
+      stepper_.moves(c, i, [&](const LocalMove& m, Config& next) {
+        if (m.kind == MoveKind::Terminate && moveCount_[i] == 0) keep(i, m, next);
+        emitMove(i, m, next);
+      });
+      if (moveCount_[i] > 0) ++terminating;
+    }
+  } else {
+    // A synchronisation pairs a move of one instance with a move of a later one: gather all
+    // moves first.
+    for (int i = 0; i < n; ++i) {
+      moveCount_[i] = 0;
+      stepper_.moves(c, i, [&](const LocalMove& m, Config& next) { keep(i, m, next); });
+    }
+    for (int i = 0; i < n; ++i) {
+      for (std::size_t k = 0; k < moveCount_[i]; ++k) {
+        Pending& p = moves_[i][k];
+        emitMove(i, p.move, p.next);
+      }
+      for (const Pending& p : moves(i))
+        if (p.move.kind == MoveKind::Terminate) {
+          ++terminating;
+          break;
+        }
+    }
   }
 
   // Termination: every instance synchronises on `terminate` (semantics.md §4.6).
   if (n > 0 && terminating == n) {
-    Config next = c;
+    combined_ = c;
     for (int i = 0; i < n; ++i)
-      for (const Pending& p : moves[i])
+      for (const Pending& p : moves(i))
         if (p.move.kind == MoveKind::Terminate) {
-          merge(next, p.next, i);
+          merge(combined_, p.next, i);
           break;
         }
-    if (s_->terminateChannel != kNone) emit(s_->channels[s_->terminateChannel].base, next);
-    else emit(check::kTau, next);
+    if (s_->terminateChannel != kNone) emit(s_->channels[s_->terminateChannel].base, combined_);
+    else emit(check::kTau, combined_);
   }
 
   bool allDone = n > 0;
@@ -301,9 +391,9 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
     bool can = true;
     for (int i = 0; i < n && can; ++i) can = stepper_.canTock(c, i);
     if (can) {
-      Config next = c;
-      for (int i = 0; i < n; ++i) stepper_.tock(next, i);
-      encodeConfig(next, layout_, scratch_);
+      combined_ = c;
+      for (int i = 0; i < n; ++i) stepper_.tock(combined_, i);
+      encodeConfig(combined_, layout_, scratch_);
       callback(s_->channels[s_->tockChannel].base, scratch_);
     }
   }

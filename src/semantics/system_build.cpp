@@ -203,6 +203,7 @@ class Builder {
     auto* defined = new std::vector<const Decl*>(members.definedOps);
     keepAlive_.emplace_back(defined);
     std::map<const Decl*, int> endpoints;
+    aliasConstants(ctrl);
     for (const auto& item : ctrl.items) {
       const Decl* decl = as<Decl>(item.get());
       const Decl* machine = nullptr;
@@ -239,6 +240,32 @@ class Builder {
       }
     }
     return boundary;
+  }
+
+  // Constants the controller declares give values to the same-named constants its machines
+  // require through interfaces (the controller provides them).
+  void aliasConstants(const ControllerDecl& ctrl) {
+    std::map<std::string, const Decl*> own;
+    for (const auto& item : ctrl.items)
+      if (const auto* vl = as<VarList>(item.get()); vl && vl->isConst)
+        for (const auto& v : vl->vars) own[v->name.text] = v.get();
+    if (own.empty()) return;
+    std::function<void(const ContainerDecl&)> visit = [&](const ContainerDecl& c) {
+      for (const auto& item : c.items) {
+        const auto* ir = as<InterfaceRef>(item.get());
+        if (!ir || ir->mode != InterfaceMode::Requires) continue;
+        const auto* iface = as<ContainerDecl>(dereference(model_, model_.target(ir->target)));
+        if (!iface) continue;
+        for (const auto& m : iface->items)
+          if (const auto* vl = as<VarList>(m.get()); vl && vl->isConst)
+            for (const auto& v : vl->vars)
+              if (auto it = own.find(v->name.text); it != own.end()) s_->constantAliases[v.get()] = it->second;
+      }
+    };
+    for (const auto& item : ctrl.items) {
+      const Decl* d = as<Decl>(item.get());
+      if (const auto* m = as<ContainerDecl>(dereference(model_, d)); m && m->kind == ItemKind::StateMachine) visit(*m);
+    }
   }
 
   void connect(int a, const std::string& ae, int b, const std::string& be, bool async, const std::string& name) {

@@ -49,6 +49,7 @@ struct Structure {
   std::vector<std::string> bufferNames;
   std::vector<const ast::VarDecl*> shared;
   std::map<const ast::Decl*, int> sharedSlots;
+  std::map<const ast::Decl*, const ast::Decl*> constantAliases;  // see StepperSetup
   int terminateChannel = kNone;  // kNone: termination is hidden (modules)
   int tockChannel = kNone;
   std::string elementName;

@@ -112,7 +112,10 @@ std::size_t hashValue(const Value& v) {
       return hashValue(Value::integer(static_cast<std::int64_t>(d)));
     return mix(static_cast<std::size_t>(ValueKind::Real), std::hash<double>()(d));
   }
-  std::size_t h = mix(static_cast<std::size_t>(v.kind), std::hash<std::int64_t>()(v.i));
+  // `i` of a Seq only marks strings, which compare equal to the same characters as a sequence.
+  bool scalar = v.kind == ValueKind::Int || v.kind == ValueKind::Bool || v.kind == ValueKind::Enum ||
+                v.kind == ValueKind::Given;
+  std::size_t h = mix(static_cast<std::size_t>(v.kind), std::hash<std::int64_t>()(scalar ? v.i : 0));
   h = mix(h, std::hash<const void*>()(v.decl));
   for (const Value& e : v.elems) h = mix(h, hashValue(e));
   return h;
@@ -421,11 +424,6 @@ void encodeValue(const Value& v, std::string& out) {
       return;
     case ValueKind::Unit: return;
   }
-}
-
-Value decodeValue(const sema::Type* type, std::string_view& bytes, bool concreteReals) {
-  Decoder d{nullptr, concreteReals};
-  return d.read(type, bytes);
 }
 
 Value decodeValue(const sema::Type* type, std::string_view& bytes, bool concreteReals,

@@ -81,11 +81,9 @@ std::string toSourceString(const Value& v);
 // when larger), Real as 8 bytes, Set/Seq as a length varint then the elements, Tuple/Record
 // as their fields. Equal values have equal encodings.
 void encodeValue(const Value& v, std::string& out);
-// Reads one value of type `type` from the front of `bytes` and advances it.
-// This form cannot decode records (it has no field types): it returns Unit for them.
-Value decodeValue(const sema::Type* type, std::string_view& bytes, bool concreteReals);
-// The complete form: field types of records come from `model`; `ok` (optional) is false when
-// the bytes ran out or the type has no encoding (type variables, vectors).
+// Reads one value of type `type` from the front of `bytes` and advances it. Field types of
+// records come from `model`; `ok` (optional) is false when the bytes ran out or the type has
+// no encoding (type variables, vectors).
 Value decodeValue(const sema::Type* type, std::string_view& bytes, bool concreteReals,
                   const sema::Model& model, bool* ok = nullptr);
 

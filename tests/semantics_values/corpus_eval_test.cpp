@@ -77,9 +77,14 @@ TEST(CorpusEvaluation, EveryExpressionEvaluatesOrReportsWhy) {
         ++total;
         if (s == EvalStatus::Ok) ++ok;
         else EXPECT_FALSE(ev.message().empty()) << dir;
+        if (s != EvalStatus::Ok && std::getenv("RC_SHOW_FAILURES"))
+          std::printf("%s %s: %s\n", dir.filename().c_str(), kind == DomainKind::Finite ? "finite" : "concrete",
+                      ev.message().c_str());
       }
     }
   }
+  RecordProperty("evaluated", std::to_string(ok) + " of " + std::to_string(total));
+  std::printf("%zu of %zu corpus expressions evaluate\n", ok, total);
   EXPECT_GT(total, 100u);
   EXPECT_GT(ok * 10, total * 8) << ok << " of " << total;  // the vast majority evaluates
 }

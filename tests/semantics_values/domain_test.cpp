@@ -176,6 +176,11 @@ TEST(Values, OrderAndHashAgreeAcrossIntAndReal) {
   EXPECT_LT(Value::integer(1), Value::real(1.5));
   EXPECT_EQ(Value::set({Value::integer(2), Value::integer(1), Value::integer(2)}).elems.size(), 2u);
   EXPECT_NE(hashValue(Value::seq({Value::integer(1)})), hashValue(Value::seq({Value::integer(2)})));
+  Value ab = Value::string("ab");
+  Value codes = Value::seq({Value::integer('a'), Value::integer('b')});
+  EXPECT_EQ(ab, codes);
+  EXPECT_EQ(hashValue(ab), hashValue(codes));
+  EXPECT_EQ(ab.stringText(), "ab");
 }
 
 TEST(Values, EncodeDecodeRoundTripsEveryCarrierValue) {
@@ -209,8 +214,8 @@ TEST(Values, EncodeDecodeRoundTripsEveryCarrierValue) {
   encodeValue(Value::real(-0.25), bytes);
   encodeValue(Value::integer(-1000000007), bytes);
   std::string_view view = bytes;
-  EXPECT_DOUBLE_EQ(decodeValue(t.tt.real(), view, true).r, -0.25);
-  EXPECT_EQ(decodeValue(t.tt.integer(), view, true).i, -1000000007);
+  EXPECT_DOUBLE_EQ(decodeValue(t.tt.real(), view, true, t.f.project->model).r, -0.25);
+  EXPECT_EQ(decodeValue(t.tt.integer(), view, true, t.f.project->model).i, -1000000007);
   EXPECT_TRUE(view.empty());
   // Small values are compact: a bool is one byte, {0, 1} three.
   bytes.clear();

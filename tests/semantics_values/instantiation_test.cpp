@@ -142,6 +142,11 @@ TEST(Instantiation, InstantiationsCspUnderARoot) {
   Fixture timed(machineModel("const k : nat\n"), "", req);
   EXPECT_EQ(timed.inst->bounds().intMin, -4);
   EXPECT_EQ(timed.constant("k"), "0");
+  // Level 3 (the assertion file's csp blocks) over level 2.
+  req.timed = false;
+  Fixture both(machineModel("const k : nat\n"), "csp B csp-begin\nnametype core_int = { -1..1}\ncsp-end\n", req);
+  EXPECT_EQ(both.inst->bounds().intMin, -1);
+  EXPECT_EQ(both.constant("k"), "1");  // still from instantiations.csp
   fs::remove_all(dir);
 }
 
@@ -234,6 +239,23 @@ TEST(Instantiation, CorpusFunctionBodies) {
     ASSERT_EQ(inst->callFunction(fn, c.args, out, &why), EvalStatus::Ok) << why;
     EXPECT_EQ(toSourceString(out), c.expected) << c.function;
   }
+}
+
+}  // namespace
+}  // namespace rc::semantics::test
+
+namespace rc::semantics::test {
+namespace {
+
+TEST(Instantiation, UserFunctionAsAValueIsItsGraph) {
+  std::string rct = machineModel(
+      "const a : nat = (override(addOne, {(| 0, 2 |)}) as nat -> nat)(0)\n"
+      "const b : nat = (override(addOne, {(| 0, 2 |)}) as nat -> nat)(1)\n",
+      "function addOne(n : nat) : nat { }\n");
+  Fixture f(rct, "csp F csp-begin\nP_addOne(n) = Plus(n, 1, core_nat)\ncsp-end\n");
+  ASSERT_EQ(errorsOf(*f.project), "");
+  EXPECT_EQ(f.value("a"), "2");
+  EXPECT_EQ(f.value("b"), "2");
 }
 
 }  // namespace
