@@ -155,6 +155,13 @@ BENCHMARK(BM_ExploreCounters)
     ->Args({8, 3, 0, 0})
     ->Args({4, 8, 1, 3})
     ->Args({6, 4, 1, 2})
+    // Smaller sets, measured before the engine's copies and allocations were removed
+    // (states/s per CPU-s then: 211k, 77k, 40k, 165k, 85k; bytes/state 100, 107, 135, 86, 108).
+    ->Args({4, 6, 0, 0})
+    ->Args({6, 4, 0, 0})
+    ->Args({10, 1, 0, 0})
+    ->Args({4, 6, 1, 3})
+    ->Args({6, 3, 1, 2})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

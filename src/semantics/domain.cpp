@@ -284,7 +284,7 @@ bool ValueDomain::contains(const sema::Type* type, const Value& v) const {
     }
     case TypeKind::Given:
       return v.kind == ValueKind::Given && v.decl == type->decl && v.i >= 0 &&
-             (!finite || static_cast<size_t>(v.i) < bounds_.givenTypeSize);
+             (!finite || static_cast<size_t>(v.i) < givenSize(type->decl));
     case TypeKind::String:
       return v.isString() && (!finite || v.elems.size() <= bounds_.seqMaxLength);
     case TypeKind::Set:
@@ -378,8 +378,8 @@ bool ValueDomain::build(const sema::Type* type, std::size_t limit, std::vector<V
       return true;
     }
     case TypeKind::Given: {
-      if (bounds_.givenTypeSize > limit) return tooLarge(0);
-      for (size_t k = 0; k < bounds_.givenTypeSize; ++k) {
+      if (givenSize(type->decl) > limit) return tooLarge(0);
+      for (size_t k = 0; k < givenSize(type->decl); ++k) {
         Value v;
         v.kind = ValueKind::Given;
         v.decl = type->decl;

@@ -28,6 +28,7 @@ struct Bounds {
   std::int64_t realMin = -2, realMax = 2;
   std::int64_t clockMax = 10;       // core_clock_type = {0..clockMax}
   std::size_t seqMaxLength = 2;     // LSeq(T, 2); strings likewise over `chars`
+  std::map<const ast::Decl*, std::size_t> givenSizes;  // per given type, from CSP (overrides givenTypeSize)
   std::size_t givenTypeSize = 2;    // carrier size of a given type `type T` (our choice; RoboTool
                                     // leaves given types to the user)
   std::string stringChars = "ab";   // the characters of the finite `string` carrier
@@ -46,6 +47,10 @@ class ValueDomain {
 
   DomainKind kind() const { return kind_; }
   const Bounds& bounds() const { return bounds_; }
+  std::size_t givenSize(const ast::Decl* given) const {
+    auto it = bounds_.givenSizes.find(given);
+    return it == bounds_.givenSizes.end() ? bounds_.givenTypeSize : it->second;
+  }
   const sema::Model& model() const { return model_; }
 
   // Saturating (finite) or plain (concrete) arithmetic; `type` is the static type of the

@@ -161,6 +161,17 @@ struct Instantiation::Impl {
     for (const std::string& p : prefixes) names.push_back("const_" + p + "_" + c.name.text);
     std::sort(names.begin(), names.end());
     names.erase(std::unique(names.begin(), names.end()), names.end());
+    // The element's own form (`const_Pkg_Stm_c`) is applied last, so it wins over instance
+    // forms (`const_Pkg_Ctrl_ref_c`): AutonomousChemicalDetector defines both, and only the
+    // element form gives the verdicts its assertions expect.
+    if (const auto* d = dynamic_cast<const ast::Decl*>(container)) {
+      auto qn = model->qualifiedName.find(d);
+      if (qn != model->qualifiedName.end()) {
+        std::string own = "const_" + mangle(qn->second) + "_" + c.name.text;
+        auto it = std::find(names.begin(), names.end(), own);
+        if (it != names.end()) std::rotate(it, it + 1, names.end());
+      }
+    }
     return names;
   }
 
@@ -367,8 +378,10 @@ bool toCsp(const Value& v, const sema::Model& model, csp::Value& out, std::strin
       return true;
     case ValueKind::Bool: out = csp::Value::boolean(v.i != 0); return true;
     case ValueKind::Enum:
-    case ValueKind::Given:
       out = csp::Value::name(toEventString(v, model));
+      return true;
+    case ValueKind::Given:
+      out = csp::Value::integer(v.i);  // CSP carriers of given types are integer sets
       return true;
     case ValueKind::Record:
       if (v.elems.size() == 1) return toCsp(v.elems[0], model, out, why);
@@ -512,6 +525,30 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
         if (qn != model.qualifiedName.end()) impl.csp->define(mangle(qn->second), csp::Value::set(std::move(lits)));
       }
 
+  // RoboTool's field selectors of records (`Pkg_Rec_field(r)`), which CSP bodies of functions
+  // use (AutonomousChemicalDetector). Records are tuples in CSP (a one-field record its value).
+  if (model.sources) {
+    std::string selectors;
+    for (const auto& f : model.files) {
+      if (model.isBuiltin(f.get())) continue;
+      for (const auto& it : f->items) {
+        const auto* r = ast::as<ast::RecordDecl>(it.get());
+        auto qn = r ? model.qualifiedName.find(r) : model.qualifiedName.end();
+        if (!r || qn == model.qualifiedName.end() || r->fields.empty()) continue;
+        std::string pattern;
+        for (size_t k = 0; k < r->fields.size(); ++k) pattern += (k ? ", x" : "x") + std::to_string(k);
+        if (r->fields.size() > 1) pattern = "(" + pattern + ")";
+        for (size_t k = 0; k < r->fields.size(); ++k)
+          selectors += mangle(qn->second) + "_" + r->fields[k]->name.text + "(" + pattern + ") = x" +
+                       std::to_string(k) + "\n";
+      }
+    }
+    if (!selectors.empty()) {
+      FileId id = model.sources->addBuffer("<record field selectors>", selectors);
+      impl.load(std::make_unique<csp::Script>(csp::parseScript(id, model.sources->text(id), 0, impl.cspDiags)));
+    }
+  }
+
   // Level 2: instantiations.csp under each root.
   size_t mark = impl.cspDiags.all().size();
   for (const std::string& root : request.roots) {
@@ -617,6 +654,16 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
   // The bounds are final: give CSP the final ranges where no CSP source defined them.
   for (const BoundSlot& s : kBoundSlots)
     if (!impl.scriptNames.count(s.name)) impl.csp->define(s.name, rangeSet(s.lo ? bounds.*(s.lo) : 0, bounds.*(s.hi)));
+  // A given type `type T` whose carrier CSP defines (`nametype Pkg_T = {0,1}`, as the
+  // AutonomousChemicalDetector tests do) has that many values; CSP sees them as 0, 1, ….
+  for (const auto& f : model.files)
+    for (const auto& it : f->items)
+      if (const auto* g = ast::as<ast::GivenType>(it.get()); g && !model.isBuiltin(f.get())) {
+        auto qn = model.qualifiedName.find(g);
+        if (qn == model.qualifiedName.end() || !impl.scriptNames.count(mangle(qn->second))) continue;
+        auto v = cspValue(mangle(qn->second));
+        if (v && v->isSet() && !v->items.empty()) bounds.givenSizes[g] = v->items.size();
+      }
   inst->domain_ = std::make_unique<ValueDomain>(request.domain, bounds, model);
 
   for (const BoundSlot& s : kBoundSlots)

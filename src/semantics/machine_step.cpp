@@ -276,12 +276,23 @@ void MachineStepper::blockEnd(Config& c, int instance) {
   }
 }
 
+const MachineStepper::ResolvedName& MachineStepper::resolve(const QualifiedName& name) {
+  ResolvedName& entry = nameCache_[(reinterpret_cast<std::uintptr_t>(&name) >> 4) & (kNameCacheSize - 1)];
+  if (entry.name != &name) {
+    const sema::Model& m = setup_.instantiation->model();
+    entry.name = &name;
+    entry.decl = m.target(name);
+    entry.type = entry.decl ? m.typeOf(*entry.decl) : nullptr;
+  }
+  return entry;
+}
+
 bool MachineStepper::assignName(Config& c, int instance, const QualifiedName& name, const Value& v) {
-  const sema::Model& m = setup_.instantiation->model();
-  const Decl* d = m.target(name);
+  const ResolvedName& resolved = resolve(name);
+  const Decl* d = resolved.decl;
   Frame& f = top(c, instance);
   const MachineDef& def = defOf(f);
-  const sema::Type* type = d ? m.typeOf(*d) : nullptr;
+  const sema::Type* type = resolved.type;
   if (type && !setup_.instantiation->domain().contains(type, v)) return false;  // blocks (§3)
   if (auto it = def.variableIndex.find(d); it != def.variableIndex.end()) {
     f.vars[it->second] = v;

@@ -124,6 +124,18 @@ class MachineStepper {
     int dirty = -1;
   };
   std::vector<ScratchSlot> scratchPool_;
+
+  // What assignName() needs to know about a target name, resolved once per name node (the
+  // model does not change while a system is explored): a small direct-mapped cache by the
+  // node's address instead of two hash-map lookups per assignment.
+  struct ResolvedName {
+    const ast::QualifiedName* name = nullptr;
+    const ast::Decl* decl = nullptr;
+    const sema::Type* type = nullptr;
+  };
+  static constexpr std::size_t kNameCacheSize = 64;  // a power of two
+  ResolvedName nameCache_[kNameCacheSize];
+  const ResolvedName& resolve(const ast::QualifiedName& name);
   const Config* base_ = nullptr;
   std::uint64_t baseGeneration_ = 0;
   std::size_t scratchDepth_ = 0;
