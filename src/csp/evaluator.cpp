@@ -44,6 +44,8 @@ struct Evaluator::Impl {
   std::map<std::string, Global, std::less<>> globals;
   DiagnosticEngine preludeDiags;
   Script prelude;
+  Evaluator::NameHook nameHook;
+  Evaluator::EventSetHook eventSetHook;
 
   Impl(DiagnosticEngine& d, size_t& limit) : diags(d), depthLimit(limit) {
     prelude = parseScript(kNoFile, kPrelude, 0, preludeDiags);
@@ -128,6 +130,8 @@ struct Evaluator::Impl {
           return Value::function(std::move(f));
         }
       if (name == "Bool") return Value::set({Value::boolean(false), Value::boolean(true)});
+      if (nameHook)
+        if (auto v = nameHook(name)) return *v;
       if (name == "Int" || name == "Seq" || name == "Events")
         fail(use, "'" + std::string(name) + "' is infinite or needs the process layer; it cannot be evaluated here");
       fail(use, "'" + std::string(name) + "' is not defined");
@@ -284,8 +288,15 @@ struct Evaluator::Impl {
         comprehension(e, 1, env, items);
         return e.kind == Expr::Kind::SetCompr ? Value::set(std::move(items)) : Value::seq(std::move(items));
       }
-      case Expr::Kind::EventSet:
-        fail(e.range, "enumerated event sets '{| ... |}' need the process layer and are not supported yet");
+      case Expr::Kind::EventSet: {
+        if (!eventSetHook) fail(e.range, "enumerated event sets '{| ... |}' need the process layer");
+        std::vector<Value> members;
+        for (const auto& k : e.kids) members.push_back(eval(*k, env));
+        std::string error;
+        auto v = eventSetHook(members, &error);
+        if (!v) fail(e.range, error.empty() ? "this is not a set of events" : error);
+        return *v;
+      }
       case Expr::Kind::Generator:
         fail(e.range, "a generator 'x <- S' is only allowed in a comprehension");
       default:
@@ -622,6 +633,20 @@ std::optional<Value> Evaluator::evaluate(const Expr& e) {
   } catch (const EvalError&) {
     return std::nullopt;
   }
+}
+
+std::optional<Value> Evaluator::evaluate(const Expr& e, const std::shared_ptr<const Frame>& env) {
+  Impl::Entry entry(*impl_);
+  try {
+    return impl_->eval(e, env);
+  } catch (const EvalError&) {
+    return std::nullopt;
+  }
+}
+
+void Evaluator::setHooks(NameHook names, EventSetHook eventSets) {
+  impl_->nameHook = std::move(names);
+  impl_->eventSetHook = std::move(eventSets);
 }
 
 std::optional<Value> Evaluator::call(std::string_view function, std::vector<Value> args, SourceRange use) {

@@ -1,6 +1,7 @@
 #pragma once
 // Evaluator of CSPM declarations and expressions (no processes yet). Errors are diagnostics with
 // code "CSPEVAL" and the range of the offending expression; nothing is thrown to callers.
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -54,6 +55,17 @@ class Evaluator {
   std::optional<Value> evaluate(const Expr& e);
   // Applies a global function to values.
   std::optional<Value> call(std::string_view function, std::vector<Value> args, SourceRange use = {});
+
+  // Evaluates an expression in a local scope (bindings of a process's parameters and inputs).
+  std::optional<Value> evaluate(const Expr& e, const std::shared_ptr<const Frame>& env);
+
+  // Hooks of the process layer (process_system.h), which knows channels outside the scripts and
+  // the alphabet. `names` is asked for a name defined nowhere else (before "not defined" is
+  // reported); `eventSets` turns the evaluated members of `{| ... |}` into the set of events.
+  // A hook returning nullopt with an empty message means "not mine"; a message is reported.
+  using NameHook = std::function<std::optional<Value>(std::string_view name)>;
+  using EventSetHook = std::function<std::optional<Value>(const std::vector<Value>& members, std::string* error)>;
+  void setHooks(NameHook names, EventSetHook eventSets);
 
   // Nesting depth of evaluation beyond which evaluation stops with a diagnostic.
   void setDepthLimit(size_t limit) { depthLimit_ = limit; }

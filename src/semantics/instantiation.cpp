@@ -126,6 +126,7 @@ struct Instantiation::Impl {
 
   std::vector<const ast::VarDecl*> constants;  // in model order
   std::map<const ast::Decl*, Value> overrides;  // levels 2–5
+  std::map<const ast::Decl*, Value> parameters;  // `with parameter p of Op set to v`
   mutable std::map<const ast::Decl*, Value> values;
   mutable std::set<const ast::Decl*> evaluating;
   std::map<const ast::Decl*, std::string> origin;
@@ -414,6 +415,12 @@ bool toCsp(const Value& v, const sema::Model& model, csp::Value& out, std::strin
 // ---------------------------------------------------------------------------------------------
 
 Instantiation::~Instantiation() = default;
+
+std::optional<Value> Instantiation::parameter(const ast::Decl* paramDecl) const {
+  auto it = impl_->parameters.find(paramDecl);
+  if (it == impl_->parameters.end()) return std::nullopt;
+  return it->second;
+}
 
 Value Instantiation::constant(const ast::Decl* constDecl) const {
   if (auto it = impl_->values.find(constDecl); it != impl_->values.end()) return it->second;
@@ -731,7 +738,18 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
   if (request.with) {
     for (const ast::WithParam& wp : *request.with) {
       if (wp.isParameter) {
-        diags.warning("INST7", wp.range, "`with parameter " + wp.name.text + "` is not supported; it is ignored");
+        // The parameter of the operation being checked: its value for the whole check.
+        const ast::Decl* param = model.target(wp.name);
+        if (!param || !wp.value) continue;  // resolution already reported it
+        ExpressionEvaluator ev(*inst);
+        NoVariables env;
+        Value val;
+        if (ev.evaluate(*wp.value, env, val) != EvalStatus::Ok) {
+          diags.error("INST9", ev.range().valid() ? ev.range() : wp.range,
+                      "with parameter " + wp.name.text + ": " + ev.message());
+          continue;
+        }
+        impl.parameters[param] = inst->domain().coerce(model.typeOf(*param), std::move(val));
         continue;
       }
       const ast::Decl* target = model.target(wp.name);

@@ -51,6 +51,10 @@ class Instantiation {
   // constant that `instantiate` did not see (returns its initialiser's value or default).
   Value constant(const ast::Decl* constDecl) const;
 
+  // The value a `with parameter p of Op set to v` clause gives a parameter of the operation
+  // being checked; none when the assertion gives none (the type's default is used).
+  std::optional<Value> parameter(const ast::Decl* paramDecl) const;
+
   // Calls a user function (ast::FunctionDecl) on argument values: its body from CSP (levels
   // 2–3), a definition named `<pkg>_<name>` (RoboTool's spelling, `a::b` → `a_b`) or plainly
   // `<name>`, or else the default value of its result type. Preconditions are not checked.

@@ -61,8 +61,15 @@ class System final : public RoboChartSystem {
     }
     // Shared variables take their initialisers (evaluated without a machine in scope).
     c.buffers.resize(s_->bufferTypes.size());
-    for (std::size_t i = 0; i < s_->instances.size(); ++i)
-      stepper_.start(c, static_cast<int>(i), s_->instances[i].def, {});
+    for (std::size_t i = 0; i < s_->instances.size(); ++i) {
+      // An operation checked on its own takes its parameters from `with parameter` clauses.
+      std::vector<Value> params;
+      for (const auto* p : s_->defs[s_->instances[i].def]->params) {
+        auto v = inst_.parameter(p);
+        params.push_back(v ? *v : inst_.domain().defaultValue(inst_.model().typeOf(*p)));
+      }
+      stepper_.start(c, static_cast<int>(i), s_->instances[i].def, std::move(params));
+    }
     encodeConfig(c, layout_, out);
   }
 

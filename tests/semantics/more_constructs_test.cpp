@@ -150,3 +150,37 @@ controller C {
 
 }  // namespace
 }  // namespace rc::semantics::testing
+
+namespace rc::semantics::testing {
+namespace {
+
+TEST(Operation, ParametersComeFromWithClauses) {
+  auto project = sema::checkBuffers({{"m.rct", R"(package P
+operation op(x : nat) {
+  event b : nat
+  initial i
+  final f
+  transition t { from i to f action b!x }
+}
+)"},
+                                     {"a.assertions", R"(import P::*
+assertion A : op terminates with parameter x of op set to 2
+)"}});
+  ASSERT_FALSE(project->diags.hasErrors());
+  const ast::AssertionDecl* assertion = nullptr;
+  for (const auto& f : project->model.files)
+    for (const auto& it : f->items)
+      if (const auto* a = ast::as<ast::AssertionDecl>(it.get())) assertion = a;
+  ASSERT_TRUE(assertion);
+  InstantiationRequest req;
+  req.with = &assertion->with;
+  auto inst = instantiate(project->model, req, project->diags);
+  ASSERT_TRUE(inst);
+  auto system = buildSystem(project->model, *findElement(project->model, "P::op"), *inst, {}, project->diags);
+  ASSERT_TRUE(system);
+  // An operation ends with ✓, no `terminate` (semantics.md §4.5).
+  EXPECT_EQ(traces(*system, 2), (std::set<std::string>{"", "P::OP_op::b.out.2", "P::OP_op::b.out.2, ✓"}));
+}
+
+}  // namespace
+}  // namespace rc::semantics::testing

@@ -1,0 +1,75 @@
+// The pair system of a refinement check: states are (normal node, implementation state), the
+// implementation leads and the normal form follows (a τ keeps the node, an event moves both).
+// Expanding a pair checks the clauses of the model at it; a pair that breaks one records a
+// violation, which the search's visitor looks up (the explorer expands pairs in small batches
+// before visiting them, so "the last expansion" is not the pair being visited).
+#pragma once
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "check/normalise.h"
+#include "check/refinement.h"
+
+namespace rc::check {
+
+class RefinementProduct final : public TransitionSystem {
+ public:
+  RefinementProduct(NormalForm& normal, TransitionSystem& spec, TransitionSystem& impl, RefinementModel model);
+
+  // Labels are the implementation's.
+  std::size_t eventCount() const override { return impl_.eventCount(); }
+  std::string_view eventName(EventId event) const override { return impl_.eventName(event); }
+  std::optional<EventId> tockEvent() const override { return impl_.tockEvent(); }
+  // A pair is the node id (4 bytes) followed by the implementation state.
+  std::size_t stateWidth() const override { return implWidth_ == 0 ? 0 : 4 + implWidth_; }
+  void initialState(std::string& out) override;
+  void forEachSuccessor(std::string_view pair, SuccessorCallback callback) override;
+
+  static NodeId nodeOf(std::string_view pair);
+  static std::string_view implOf(std::string_view pair) { return pair.substr(4); }
+
+  struct Violation {
+    enum class Kind {
+      Event,              // the implementation does `label`, which the specification does not allow
+      Refusal,            // stable, it refuses what the node's acceptances do not allow
+      RefusalBeforeTock,  // tick-tock: no spec state refusing as much can do tock
+    } kind;
+    Label label = kTau;          // Event / RefusalBeforeTock: the implementation's transition
+    std::string target;          // its target (implementation state)
+    NodeId node = kNoNode;       // the specification's node at the pair
+    std::vector<Label> offered;  // Refusal / RefusalBeforeTock: the spec labels offered
+  };
+  const Violation* violationAt(std::string_view pair) const {
+    if (violations_.empty()) return nullptr;  // the common case costs nothing
+    const auto found = violations_.find(std::string(pair));
+    return found == violations_.end() ? nullptr : &found->second;
+  }
+
+ private:
+  struct Out {
+    Label label;
+    std::uint32_t offset, size;
+  };
+  std::string_view target(const Out& out) const { return {arena_.data() + out.offset, out.size}; }
+  void emit(SuccessorCallback callback, Label label, NodeId node, std::string_view implState);
+  bool offered(Label specLabel) const;  // during a pair's expansion
+  bool refusalAllowed(NodeId node) const;
+  void record(std::string_view pair, Violation violation);
+
+  NormalForm& normal_;
+  TransitionSystem& impl_;
+  RefinementModel model_;
+  std::size_t implWidth_;
+  std::vector<Label> toSpec_;  // impl event -> spec event, kTau when the spec lacks it
+  Label implTock_ = kTau, specTock_ = kTau;
+  // Scratch for one expansion.
+  std::vector<Out> outs_;
+  std::string arena_, scratch_;
+  std::vector<std::uint32_t> offeredStamp_;  // per spec event (and ✓ last): generation if offered
+  std::uint32_t generation_ = 0;
+  std::unordered_map<std::string, Violation> violations_;
+};
+
+}  // namespace rc::check

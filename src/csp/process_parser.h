@@ -1,0 +1,26 @@
+#pragma once
+// Parser of CSPM processes: the raw right-hand sides kept by the declaration parser
+// (Decl::Kind::UnparsedProcess, rawText/rawRange). Errors are diagnostics with code "CSPPROC" and
+// the exact range in the original file (the raw text's offsets are those of the file).
+//
+// Precedence, loosest first (FDR's): `if`/`let`/replicated operators (bodies extend as far as
+// possible), `\`, `|||` `[| A |]` `[ A || B ]`, `|~|`, `[]`, `/\`, `[>`, `;`, then the prefix
+// forms `e -> P` (body at the `;` level, so `a -> P ; Q` is `a -> (P ; Q)`) and `b & P`, then
+// renaming `P[[a <- b]]`, then atoms: STOP, SKIP, TSTOP, TSKIP, `RUN(A)`, `CHAOS(A)`, `WAIT(n)`,
+// `prioritise(P, <A1, ...>)`, `timed_priority(P)`, `(P)`, and calls `N` / `N(args)`.
+#include <string_view>
+
+#include "csp/process_ast.h"
+#include "syntax/diagnostics.h"
+
+namespace rc::csp {
+
+// Parses `text`, which lies at byte `baseOffset` of `file`. `timed` marks every node as written
+// inside a Timed(OneStep) section. nullptr after a diagnostic.
+ProcPtr parseProcess(FileId file, std::string_view text, uint32_t baseOffset, bool timed, DiagnosticEngine& diags);
+
+// The process of a declaration: an UnparsedProcess is parsed; a Definition whose body is an
+// expression (`P = Q`, `S = M::O__(0)`, `P = if b then Q else R`) is read as a process.
+ProcPtr processOfDecl(const Decl& decl, bool timed, DiagnosticEngine& diags);
+
+}  // namespace rc::csp
