@@ -10,4 +10,12 @@ echo "== robochart check examples/obstacle-avoidance"
 echo
 echo "== robochart verify examples/obstacle-avoidance"
 "$bin" verify examples/obstacle-avoidance --no-warnings || status=1
+for example in examples/exploration-robot; do
+  echo
+  echo "== robochart check $example"
+  "$bin" check "$example" --no-warnings || status=1
+  echo
+  echo "== robochart verify $example"
+  "$bin" verify "$example" --no-warnings || status=1
+done
 exit $status

@@ -24,6 +24,8 @@ struct PrefixField {
 struct ProcArg {
   ProcPtr proc;
   ExprPtr expr;
+  const Expr* ref = nullptr;  // an argument owned by a declaration (processOfDecl)
+  const Expr* value() const { return expr ? expr.get() : ref; }
 };
 
 struct Proc {
@@ -49,6 +51,7 @@ struct Proc {
   bool timed = false;  // written inside a Timed(OneStep) { ... } section
   std::vector<ProcPtr> kids;
   std::vector<ExprPtr> exprs;
+  std::vector<const Expr*> exprRefs;  // expressions owned by a declaration (processOfDecl)
   std::vector<PrefixField> fields;  // Prefix
   ExprPtr pattern;                  // replicated operators: the bound pattern
   std::vector<std::pair<ExprPtr, ExprPtr>> renames;  // Rename: from <- to
@@ -59,6 +62,7 @@ struct Proc {
   std::vector<std::pair<const Decl*, ProcPtr>> letProcs;  // Let: parsed local processes
 
   Proc(Kind k, SourceRange r) : kind(k), range(r) {}
+  const Expr& expr(size_t i) const { return i < exprs.size() ? *exprs[i] : *exprRefs[i]; }
 };
 
 }  // namespace rc::csp
