@@ -1,0 +1,96 @@
+#pragma once
+// The process definitions of CSP scripts, their channels and the alphabet, and the entry point
+// that compiles a process to a transition system (process_system.h).
+//
+// Events as values: `{| c |}`, `Events` and `…::sem__events` evaluate to sets of *names*
+// (Value::name("c.in.1")), the event's full dotted name, so that sets from the scripts and from
+// the model compare equal. Prefixes accept both names and dotted values (`c.in.1`).
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "csp/evaluator.h"
+#include "csp/process_ast.h"
+#include "csp/process_resolver.h"
+#include "syntax/diagnostics.h"
+
+namespace rc::csp {
+
+class ProcessSystem;
+
+// One clause of a process definition (`P(0) = SKIP` and `P(n) = a -> P(n-1)` are two).
+struct ProcessClause {
+  const Decl* decl = nullptr;  // its parameters
+  const Proc* body = nullptr;
+};
+
+class ProcessLibrary {
+ public:
+  // `resolver` may be null (scripts that name no model element). The evaluator and resolver
+  // must outlive the library; the library installs its hooks in the evaluator.
+  ProcessLibrary(Evaluator& evaluator, DiagnosticEngine& diags, ModelResolver* resolver = nullptr);
+  ~ProcessLibrary();
+  ProcessLibrary(const ProcessLibrary&) = delete;
+  ProcessLibrary& operator=(const ProcessLibrary&) = delete;
+
+  // Loads `script` (which must outlive the library) into the evaluator and records its
+  // channels and process definitions, those of Timed sections marked timed. Process parse
+  // errors are diagnostics (CSPPROC); false when there were any. Later definitions replace
+  // earlier ones, like the evaluator's.
+  bool load(const Script& script);
+
+  bool definesProcess(std::string_view name) const;
+  // Names of the processes the loaded scripts define (not the predefined toolkit), sorted.
+  std::vector<std::string> processNames() const;
+
+  // Compiles `name(args)`. Null after a diagnostic at `use`. The library must outlive it.
+  std::unique_ptr<ProcessSystem> compile(std::string_view name, std::vector<Value> args = {}, SourceRange use = {});
+
+  // ---- for process_system.cpp -------------------------------------------------------------------
+  // The clauses of a global process, converting an expression definition on first use. Null
+  // when `name` is no process of the scripts.
+  const std::vector<ProcessClause>* clauses(std::string_view name);
+  // A process for a declaration that is not global (a `let` of a process), cached.
+  const Proc* processOf(const Decl& decl, bool timed);
+  // The events of a channel of the scripts or the model: their fields. Null if not a channel.
+  const std::vector<std::vector<Value>>* channelEvents(std::string_view name);
+  // Every event (`Events`), as names.
+  const Value& allEvents();
+  bool usesTime() const { return usesTime_; }
+  bool isModelProcess(std::string_view name) { return resolver_ && resolver_->isProcess(name); }
+  Evaluator& evaluator() { return eval_; }
+  DiagnosticEngine& diags() { return diags_; }
+  ModelResolver* resolver() { return resolver_; }
+
+ private:
+  struct Global {
+    std::vector<ProcessClause> clauses;
+    std::vector<const Decl*> expressionDecls;  // Definitions not yet read as processes
+    bool timed = false;
+    bool predefined = false;
+  };
+  void loadDecl(const Decl& d, bool timed, bool predefined, std::map<std::string, bool, std::less<>>& seen, bool& ok);
+  std::optional<Value> hookName(std::string_view name);
+  std::optional<Value> hookEventSet(const std::vector<Value>& members, std::string* error);
+
+  Evaluator& eval_;
+  DiagnosticEngine& diags_;
+  ModelResolver* resolver_;
+  std::map<std::string, Global, std::less<>> globals_;
+  std::map<std::string, const Decl*, std::less<>> channelDecls_;
+  std::map<std::string, std::optional<std::vector<std::vector<Value>>>, std::less<>> channelCache_;
+  std::map<const Decl*, ProcPtr> converted_;
+  std::deque<ProcPtr> owned_;
+  std::unique_ptr<Script> prelude_;
+  std::optional<Value> allEvents_;
+  bool usesTime_ = false;
+};
+
+// The full dotted name of an event value: `c.in.1` for c.in.1, the text of a name.
+std::string eventNameOf(const Value& v);
+
+}  // namespace rc::csp
