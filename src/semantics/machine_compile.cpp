@@ -121,7 +121,8 @@ class Compiler {
         initial = index;
       }
       if (const auto* s = as<StateDecl>(item.get())) {
-        collectNodes(*s, index, depth + 1, def_->nodes[index].path);
+        std::string path = def_->nodes[index].path;  // a copy: the recursion grows `nodes`
+        collectNodes(*s, index, depth + 1, path);
       }
     }
     if (parent == kNone) {
