@@ -11,3 +11,7 @@ target_link_libraries(bench_check PRIVATE rc_check benchmark::benchmark)
 add_executable(bench_semantics semantics_bench.cpp)
 target_include_directories(bench_semantics PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_semantics PRIVATE rc_semantics benchmark::benchmark)
+
+add_executable(bench_refinement refinement_bench.cpp)
+target_include_directories(bench_refinement PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_refinement PRIVATE rc_check benchmark::benchmark)

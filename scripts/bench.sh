@@ -36,4 +36,17 @@ for b in data["benchmarks"]:
     print(f"      {rate/1e6:6.3f} M states/s per CPU-s (target >= 2 M: {rate/2e6:.2f}x the target), "
           f"{bps:5.1f} B/state visited set (target <= 32 B: {32/bps:.2f}x the target)")
 PY
+"$build/bench/bench_refinement" --benchmark_format=json --benchmark_filter=BM_Refinement >"$out"
+python3 - "$out" <<'PY'
+import json, sys
+data = json.load(open(sys.argv[1]))
+print("refinement: spec with ~10^5 normal nodes against an implementation with ~10^6 states")
+for b in data["benchmarks"]:
+    if not b["name"].startswith("BM_Refinement"):
+        continue
+    rate = b["pairs_per_cpu_s"]
+    print(f"  {b['name']}: {int(b['pairs'])} pairs (expected {int(b['expected_pairs'])}), "
+          f"{rate/1e6:.2f} M pairs/s per CPU-s (target >= 1 M: {rate/1e6:.2f}x the target), "
+          f"{b['bytes_per_pair']:.1f} B/pair")
+PY
 rm -f "$out"

@@ -101,7 +101,7 @@ std::size_t SpecGraph::memoryBytes() const {
 // ---------------------------------------------------------------------------------------------
 // NormalForm
 
-NormalForm::NormalForm(const SpecGraph& graph) : graph_(graph), stamp_(graph.stateCount(), 0) {
+NormalForm::NormalForm(const SpecGraph& graph) : graph_(graph), index_(0), stamp_(graph.stateCount(), 0) {
   Node terminated;
   terminated.expanded = true;  // no successors, no acceptances: nothing is checked after ✓
   nodes_.push_back(terminated);
@@ -134,41 +134,44 @@ void NormalForm::closeUnderTau(const std::vector<std::uint32_t>& seeds) {
 }
 
 NodeId NormalForm::intern() {
-  key_.assign(reinterpret_cast<const char*>(closure_.data()), closure_.size() * sizeof(std::uint32_t));
-  const auto [found, inserted] = index_.try_emplace(key_, static_cast<NodeId>(nodes_.size()));
-  if (!inserted) return found->second;
+  const std::string_view key(reinterpret_cast<const char*>(closure_.data()), closure_.size() * sizeof(std::uint32_t));
+  const StateStore::InsertResult found = index_.insert(key, kNoState, kTau);
+  if (!found.inserted) return found.id + 1;
   Node node;
   node.statesBegin = static_cast<std::uint32_t>(statePool_.size());
   statePool_.insert(statePool_.end(), closure_.begin(), closure_.end());
   node.statesEnd = static_cast<std::uint32_t>(statePool_.size());
   for (std::uint32_t state : closure_) node.divergent = node.divergent || graph_.onTauCycle(state);
   nodes_.push_back(node);
-  return found->second;
+  return found.id + 1;
 }
 
 void NormalForm::expandNow(NodeId id) {
   // Successors: all non-τ edges of the node's states grouped by label (they are gathered
   // first: interning may grow the pools the node's states live in).
   gathered_.clear();
-  std::vector<std::vector<Label>> candidates;
+  candidatePool_.clear();
+  candidates_.clear();
   for (std::uint32_t i = nodes_[id].statesBegin; i < nodes_[id].statesEnd; ++i) {
     const std::uint32_t state = statePool_[i];
     const auto out = graph_.edges(state);
     for (const SpecGraph::Edge& edge : out)
       if (edge.label != kTau) gathered_.push_back(edge);
+    const auto begin = static_cast<std::uint32_t>(candidatePool_.size());
     if (graph_.canTick(state)) {
-      candidates.push_back({kTick});
+      candidatePool_.push_back(kTick);
     } else if (graph_.stable(state)) {
-      std::vector<Label> initials;
-      for (const SpecGraph::Edge& edge : out)
-        if (initials.empty() || initials.back() != edge.label) initials.push_back(edge.label);
-      candidates.push_back(std::move(initials));
+      for (const SpecGraph::Edge& edge : out)  // sorted: duplicates are adjacent
+        if (candidatePool_.size() == begin || candidatePool_.back() != edge.label) candidatePool_.push_back(edge.label);
+    } else {
+      continue;
     }
+    candidates_.push_back({begin, static_cast<std::uint32_t>(candidatePool_.size())});
   }
   std::sort(gathered_.begin(), gathered_.end(), [](const SpecGraph::Edge& a, const SpecGraph::Edge& b) {
     return a.label != b.label ? a.label < b.label : a.target < b.target;
   });
-  std::vector<Successor> successors;
+  successorScratch_.clear();
   const std::vector<SpecGraph::Edge>& gathered = gathered_;  // not touched by interning
   for (std::size_t begin = 0; begin < gathered.size();) {
     std::size_t end = begin;
@@ -176,30 +179,37 @@ void NormalForm::expandNow(NodeId id) {
     while (end < gathered.size() && gathered[end].label == gathered[begin].label) seeds_.push_back(gathered[end++].target);
     const Label label = gathered[begin].label;
     if (label == kTick) {
-      successors.push_back({label, kTerminated});
+      successorScratch_.push_back({label, kTerminated});
     } else {
       closeUnderTau(seeds_);
-      successors.push_back({label, intern()});
+      successorScratch_.push_back({label, intern()});
     }
     begin = end;
   }
   Node& node = nodes_[id];  // interning is over: the reference stays valid
   node.successorsBegin = static_cast<std::uint32_t>(successorPool_.size());
-  successorPool_.insert(successorPool_.end(), successors.begin(), successors.end());
+  successorPool_.insert(successorPool_.end(), successorScratch_.begin(), successorScratch_.end());
   node.successorsEnd = static_cast<std::uint32_t>(successorPool_.size());
-  addMinimalAcceptances(node, candidates);
+  addMinimalAcceptances(node);
   node.expanded = true;
 }
 
-void NormalForm::addMinimalAcceptances(Node& node, std::vector<std::vector<Label>>& candidates) {
-  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-    return a.size() != b.size() ? a.size() < b.size() : a < b;
+void NormalForm::addMinimalAcceptances(Node& node) {
+  // Candidates by size, then contents, so that equal ones are adjacent and every subset of a
+  // candidate comes before it.
+  const auto labels = [this](const std::pair<std::uint32_t, std::uint32_t>& range) {
+    return std::span<const Label>(candidatePool_.data() + range.first, range.second - range.first);
+  };
+  std::sort(candidates_.begin(), candidates_.end(), [&](const auto& a, const auto& b) {
+    const auto x = labels(a), y = labels(b);
+    if (x.size() != y.size()) return x.size() < y.size();
+    return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end());
   });
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   node.acceptancesBegin = static_cast<std::uint32_t>(acceptanceStarts_.size() - 1);
   const std::size_t firstKept = acceptanceStarts_.size() - 1;
-  for (const std::vector<Label>& candidate : candidates) {
-    // Kept sets are no larger, so a kept superset is impossible; only subsets matter.
+  for (const auto& range : candidates_) {
+    const auto candidate = labels(range);
+    // Kept sets are no larger, so only a kept subset (an equal set included) rules it out.
     bool minimal = true;
     for (std::size_t k = firstKept; k + 1 < acceptanceStarts_.size() && minimal; ++k) {
       const auto begin = acceptancePool_.begin() + static_cast<std::ptrdiff_t>(acceptanceStarts_[k]);
@@ -252,9 +262,21 @@ NodeId NormalForm::tockAfterRefusal(NodeId id, Label tock, FunctionRef<bool(Labe
   return intern();
 }
 
+std::vector<Label> NormalForm::tockStateInitials(NodeId id, Label tock) const {
+  std::vector<Label> initials;
+  for (std::uint32_t state : states(id)) {
+    if (!graph_.stable(state) || graph_.canTick(state)) continue;
+    const auto out = graph_.edges(state);
+    if (std::none_of(out.begin(), out.end(), [&](const SpecGraph::Edge& e) { return e.label == tock; })) continue;
+    for (const SpecGraph::Edge& edge : out) initials.push_back(edge.label);
+  }
+  std::sort(initials.begin(), initials.end());
+  initials.erase(std::unique(initials.begin(), initials.end()), initials.end());
+  return initials;
+}
+
 std::size_t NormalForm::memoryBytes() const {
-  std::size_t keys = 0;
-  for (const auto& [key, node] : index_) keys += key.capacity() + sizeof(key) + sizeof(node) + 16;
+  const std::size_t keys = index_.memoryBytes();
   return nodes_.capacity() * sizeof(Node) + statePool_.capacity() * sizeof(std::uint32_t) +
          successorPool_.capacity() * sizeof(Successor) + acceptanceStarts_.capacity() * sizeof(std::uint32_t) +
          acceptancePool_.capacity() * sizeof(Label) + keys + stamp_.capacity() * sizeof(std::uint32_t) +

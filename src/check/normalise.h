@@ -9,10 +9,11 @@
 #include <optional>
 #include <span>
 #include <string>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "check/check_result.h"
+#include "check/state_store.h"
 #include "check/transition_system.h"
 
 namespace rc::check {
@@ -87,6 +88,8 @@ class NormalForm {
   // the node's stable, non-terminating states whose initials are all offered (those are the
   // states that can refuse as much). kNoNode when there is none.
   NodeId tockAfterRefusal(NodeId node, Label tock, FunctionRef<bool(Label)> offered);
+  // For messages: the union of the initials of the node's stable states that can do tock.
+  std::vector<Label> tockStateInitials(NodeId node, Label tock) const;
 
   std::span<const std::uint32_t> states(NodeId node) const {
     return {statePool_.data() + nodes_[node].statesBegin, nodes_[node].statesEnd - nodes_[node].statesBegin};
@@ -111,7 +114,7 @@ class NormalForm {
   void closeUnderTau(const std::vector<std::uint32_t>& seeds);
   // The node whose set is `closure_`, created if new.
   NodeId intern();
-  void addMinimalAcceptances(Node& node, std::vector<std::vector<Label>>& candidates);
+  void addMinimalAcceptances(Node& node);  // from candidates_
 
   const SpecGraph& graph_;
   std::vector<Node> nodes_;
@@ -119,14 +122,16 @@ class NormalForm {
   std::vector<Successor> successorPool_;
   std::vector<std::uint32_t> acceptanceStarts_{0};  // acceptance i: labels [starts[i], starts[i+1])
   std::vector<Label> acceptancePool_;
-  std::unordered_map<std::string, NodeId> index_;  // sorted state ids as bytes -> node
+  StateStore index_;  // sorted state ids as bytes; store id + 1 = node id (0 is kTerminated)
   NodeId initial_ = kNoNode;
   // Scratch.
   std::vector<std::uint32_t> stamp_;
   std::uint32_t generation_ = 0;
   std::vector<std::uint32_t> closure_, seeds_;
   std::vector<SpecGraph::Edge> gathered_;
-  std::string key_;
+  std::vector<Successor> successorScratch_;
+  std::vector<Label> candidatePool_;  // acceptance candidates of the node being expanded
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates_;  // ranges in candidatePool_
 };
 
 }  // namespace rc::check

@@ -74,14 +74,12 @@ std::string refusalFailure(const TransitionSystem& spec, const NormalForm& norma
 }
 
 std::string refusalBeforeTockFailure(const TransitionSystem& spec, const NormalForm& normal, NodeId node,
-                                     const std::vector<Label>& offered, const std::string& trace) {
-  // What the spec's stable states offer there but the implementation does not: the part of the
-  // refusal that no spec state able to tock makes.
+                                     Label specTock, const std::vector<Label>& offered, const std::string& trace) {
+  // What the spec's states that can tock there offer but the implementation does not: the
+  // part of the refusal none of them makes.
   std::vector<Label> refused;
-  for (std::size_t k = 0; k < normal.acceptanceCount(node); ++k)
-    for (Label label : normal.acceptance(node, k))
-      if (!contains(offered, label) && !contains(refused, label)) refused.push_back(label);
-  std::sort(refused.begin(), refused.end());
+  for (Label label : normal.tockStateInitials(node, specTock))
+    if (!contains(offered, label)) refused.push_back(label);
   return fmt::format(
       "refusal {} before tock after {} is not allowed: the implementation offers only {} and lets "
       "time pass, but no stable state of the specification that refuses as much can do tock",
@@ -167,7 +165,7 @@ CheckResult checkRefinement(TransitionSystem& spec, TransitionSystem& impl, Refi
     case RefinementProduct::Violation::Kind::RefusalBeforeTock:
       example.event = violation->label;
       example.path.steps.push_back(Step{violation->label, violation->target});
-      example.failure = refusalBeforeTockFailure(spec, normal, violation->node, violation->offered, trace);
+      example.failure = refusalBeforeTockFailure(spec, normal, violation->node, product.specTock(), violation->offered, trace);
       break;
   }
   result.counterExample = std::move(example);

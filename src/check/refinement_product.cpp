@@ -1,5 +1,6 @@
 #include "check/refinement_product.h"
 
+#include <algorithm>
 #include <cstring>
 #include <unordered_map>
 
@@ -46,8 +47,9 @@ void RefinementProduct::initialState(std::string& out) {
 }
 
 void RefinementProduct::emit(SuccessorCallback callback, Label label, NodeId node, std::string_view implState) {
-  scratch_.assign(reinterpret_cast<const char*>(&node), 4);
-  scratch_.append(implState);
+  scratch_.resize(4 + implState.size());  // allocates only when a wider state comes
+  std::memcpy(scratch_.data(), &node, 4);
+  std::memcpy(scratch_.data() + 4, implState.data(), implState.size());
   callback(label, scratch_);
 }
 
@@ -79,30 +81,15 @@ void RefinementProduct::forEachSuccessor(std::string_view pair, SuccessorCallbac
   normal_.expand(node);
   const std::string_view implState = implOf(pair);
 
-  outs_.clear();
-  arena_.clear();
-  impl_.forEachSuccessor(implState, [&](Label label, std::string_view next) {
-    outs_.push_back({label, static_cast<std::uint32_t>(arena_.size()), static_cast<std::uint32_t>(next.size())});
-    arena_.append(next);
-  });
-
-  // The implementation's offers in spec labels, and whether it is stable (no τ, no ✓: a state
-  // that can terminate may refuse every ordinary event, so it constrains nothing).
+  // One pass over the implementation's transitions: moves are emitted as they come, while the
+  // offers (in spec labels) and stability (no τ, no ✓: a state that can terminate may refuse
+  // every ordinary event, so it constrains nothing) are gathered for the refusal check. In
+  // tick-tock a tock's target node depends on the whole refusal, so tocks wait for the end.
   if (++generation_ == 0) {
     std::fill(offeredStamp_.begin(), offeredStamp_.end(), 0);
     generation_ = 1;
   }
-  bool stable = true;
-  for (const Out& out : outs_) {
-    if (out.label == kTau || out.label == kTick) {
-      stable = false;
-      continue;
-    }
-    const Label spec = toSpec_[out.label];
-    if (spec != kTau) offeredStamp_[spec] = generation_;
-  }
-
-  bool violated = false;
+  bool stable = true, violated = false;
   auto violate = [&](Violation violation) {
     if (violated) return;
     violated = true;
@@ -110,33 +97,43 @@ void RefinementProduct::forEachSuccessor(std::string_view pair, SuccessorCallbac
     record(pair, std::move(violation));
   };
   const bool tickTock = model_ == RefinementModel::TickTock;
-  NodeId tockNode = kNoNode;
-  bool tockNodeKnown = false;
-  for (const Out& out : outs_) {
-    if (out.label == kTau) {
-      emit(callback, kTau, node, target(out));
-      continue;
+  outs_.clear();
+  arena_.clear();
+  impl_.forEachSuccessor(implState, [&](Label label, std::string_view next) {
+    if (label == kTau) {
+      stable = false;
+      emit(callback, kTau, node, next);
+      return;
     }
-    const Label spec = out.label == kTick ? kTick : toSpec_[out.label];
-    const NodeId next = spec == kTau ? kNoNode : normal_.successor(node, spec);
-    if (next == kNoNode) {
-      violate({Violation::Kind::Event, out.label, std::string(target(out)), kNoNode, {}});
-      continue;
+    const Label spec = label == kTick ? kTick : toSpec_[label];
+    if (label == kTick) stable = false;
+    else if (spec != kTau) offeredStamp_[spec] = generation_;
+    const NodeId successor = spec == kTau ? kNoNode : normal_.successor(node, spec);
+    if (successor == kNoNode) {
+      violate({Violation::Kind::Event, label, std::string(next), kNoNode, {}});
+      return;
     }
-    if (tickTock && stable && out.label == implTock_) {
-      // The refusal recorded before this tock is everything the state does not offer.
-      if (!tockNodeKnown) {
-        tockNode = normal_.tockAfterRefusal(node, specTock_, [this](Label l) { return offered(l); });
-        tockNodeKnown = true;
+    if (tickTock && label == implTock_) {
+      outs_.push_back({successor, static_cast<std::uint32_t>(arena_.size()), static_cast<std::uint32_t>(next.size())});
+      arena_.append(next);
+      return;
+    }
+    emit(callback, label, successor, next);
+  });
+  if (!outs_.empty()) {
+    // The refusal recorded before these tocks is everything the state does not offer; an
+    // unstable state records none, so its tocks follow the traces successor.
+    const NodeId tockNode =
+        stable ? normal_.tockAfterRefusal(node, specTock_, [this](Label l) { return offered(l); }) : kNoNode;
+    for (const Out& out : outs_) {
+      if (!stable) {
+        emit(callback, implTock_, out.node, target(out));
+      } else if (tockNode == kNoNode) {
+        violate({Violation::Kind::RefusalBeforeTock, implTock_, std::string(target(out)), kNoNode, {}});
+      } else {
+        emit(callback, implTock_, tockNode, target(out));
       }
-      if (tockNode == kNoNode) {
-        violate({Violation::Kind::RefusalBeforeTock, out.label, std::string(target(out)), kNoNode, {}});
-        continue;
-      }
-      emit(callback, out.label, tockNode, target(out));
-      continue;
     }
-    emit(callback, out.label, next, target(out));
   }
   if (!violated && stable && model_ != RefinementModel::Traces && !refusalAllowed(node))
     violate({Violation::Kind::Refusal, kTau, {}, kNoNode, {}});

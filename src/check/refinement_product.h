@@ -27,6 +27,7 @@ class RefinementProduct final : public TransitionSystem {
   void initialState(std::string& out) override;
   void forEachSuccessor(std::string_view pair, SuccessorCallback callback) override;
 
+  Label specTock() const { return specTock_; }  // kTau when the specification has none
   static NodeId nodeOf(std::string_view pair);
   static std::string_view implOf(std::string_view pair) { return pair.substr(4); }
 
@@ -48,8 +49,8 @@ class RefinementProduct final : public TransitionSystem {
   }
 
  private:
-  struct Out {
-    Label label;
+  struct Out {  // a deferred tock: its traces successor node and its target's bytes
+    NodeId node;
     std::uint32_t offset, size;
   };
   std::string_view target(const Out& out) const { return {arena_.data() + out.offset, out.size}; }

@@ -1,1 +1,1 @@
-rc_library(csp DEPS rc_syntax)
+rc_library(csp DEPS rc_syntax rc_check)

@@ -54,6 +54,10 @@ class ProcessLibrary {
   // The clauses of a global process, converting an expression definition on first use. Null
   // when `name` is no process of the scripts.
   const std::vector<ProcessClause>* clauses(std::string_view name);
+  // Does `name` / `e` denote a process (a process definition of the scripts, possibly through
+  // expression definitions such as `P = Q`, or a model element)?
+  bool isProcessName(std::string_view name, int depth = 0);
+  bool isProcessExpr(const Expr& e, int depth = 0);
   // A process for a declaration that is not global (a `let` of a process), cached.
   const Proc* processOf(const Decl& decl, bool timed);
   // The events of a channel of the scripts or the model: their fields. Null if not a channel.

@@ -207,10 +207,9 @@ class ProcessParser {
     if (t.isKw("if")) return conditional();
     if (t.isKw("let")) return let();
     if (t.isOp("[]") || t.isOp("|~|") || t.isOp("|||")) return replicated();
-    if (isProcessKeyword(t) || t.isOp("(")) {
-      // `(P) -> ...` is not CSPM, but `(c).x -> P` could be: only a real prefix goes the long way.
-      if (!(t.isOp("(") && classify() == Start::Prefix)) return renamed();
-    }
+    if (isProcessKeyword(t)) return renamed();
+    // `(P)` is a process in brackets unless a prefix or a guard follows: `(n >= 4) & P`.
+    if (t.isOp("(") && classify() == Start::Other) return renamed();
     switch (classify()) {
       case Start::Prefix: return prefix();
       case Start::Guard: {
@@ -507,6 +506,8 @@ ProcPtr fromExpression(const Expr& e, bool timed, DiagnosticEngine& diags) {
 ProcPtr parseProcess(FileId file, std::string_view text, uint32_t baseOffset, bool timed, DiagnosticEngine& diags) {
   return ProcessParser(file, text, baseOffset, timed, diags).parseAll();
 }
+
+ProcPtr processOfExpression(const Expr& e, bool timed, DiagnosticEngine& diags) { return fromExpression(e, timed, diags); }
 
 ProcPtr processOfDecl(const Decl& decl, bool timed, DiagnosticEngine& diags) {
   if (decl.kind == Decl::Kind::UnparsedProcess) return parseProcess(decl.rawRange.file, decl.rawText, decl.rawRange.begin, timed, diags);

@@ -23,4 +23,8 @@ ProcPtr parseProcess(FileId file, std::string_view text, uint32_t baseOffset, bo
 // expression (`P = Q`, `S = M::O__(0)`, `P = if b then Q else R`) is read as a process.
 ProcPtr processOfDecl(const Decl& decl, bool timed, DiagnosticEngine& diags);
 
+// A process written as an expression: names, calls and `if`. The expression must outlive the
+// result (its arguments are referenced, not copied).
+ProcPtr processOfExpression(const Expr& e, bool timed, DiagnosticEngine& diags);
+
 }  // namespace rc::csp
