@@ -6,21 +6,30 @@ namespace rc::cli {
 
 namespace {
 
-void appendPathSteps(const semantics::RoboChartSystem& system, const check::Path& path, RenderedBehaviour& out) {
-  out.steps.push_back({"", system.configuration(path.initial)});
+std::vector<semantics::MachineConfiguration> configurationOf(const check::TransitionSystem& system,
+                                                             std::string_view state) {
+  if (const auto* rc = dynamic_cast<const semantics::RoboChartSystem*>(&system)) return rc->configuration(state);
+  semantics::MachineConfiguration mc;
+  mc.name = "process";
+  mc.activity = system.describeState(state);
+  return {mc};
+}
+
+void appendPathSteps(const check::TransitionSystem& system, const check::Path& path, RenderedBehaviour& out) {
+  out.steps.push_back({"", configurationOf(system, path.initial)});
   for (const auto& step : path.steps) {
-    out.steps.push_back({check::labelName(system, step.label), system.configuration(step.state)});
+    out.steps.push_back({check::labelName(system, step.label), configurationOf(system, step.state)});
     if (step.label != check::kTau) out.trace.push_back(check::labelName(system, step.label));
   }
 }
 
-std::string traceText(const semantics::RoboChartSystem& system, const check::Path& path) {
+std::string traceText(const check::TransitionSystem& system, const check::Path& path) {
   return check::formatTrace(system, path.visibleTrace());
 }
 
 }  // namespace
 
-RenderedBehaviour renderBehaviour(const semantics::RoboChartSystem& system, const check::CounterExample& example,
+RenderedBehaviour renderBehaviour(const check::TransitionSystem& system, const check::CounterExample& example,
                                   const std::string& semantics) {
   RenderedBehaviour out;
   out.semantics = semantics;
@@ -29,7 +38,7 @@ RenderedBehaviour renderBehaviour(const semantics::RoboChartSystem& system, cons
   if (!example.loop.empty()) {
     out.loopStart = out.steps.size();
     for (const auto& step : example.loop)
-      out.steps.push_back({check::labelName(system, step.label), system.configuration(step.state)});
+      out.steps.push_back({check::labelName(system, step.label), configurationOf(system, step.state)});
     out.failure += fmt::format(" (the last {} step{} repeat forever)", example.loop.size(),
                                example.loop.size() == 1 ? "" : "s");
   }

@@ -8,7 +8,9 @@
 
 namespace rc::cli {
 
-RenderedBehaviour renderBehaviour(const semantics::RoboChartSystem& system, const check::CounterExample& example,
+// `system` is usually a RoboChartSystem (configurations of every machine); any other system
+// (a CSP process, a renamed view) is shown through its describeState().
+RenderedBehaviour renderBehaviour(const check::TransitionSystem& system, const check::CounterExample& example,
                                   const std::string& semantics);
 
 // A failure that no behaviour demonstrates ("no such behaviour exists: …").

@@ -7,6 +7,7 @@
 #include "check/checks.h"
 #include "cli/verify_behaviour.h"
 #include "cli/verify_build.h"
+#include "cli/verify_refinement.h"
 #include "cli/verify_target.h"
 
 namespace rc::cli {
@@ -28,11 +29,6 @@ const char* propertyWords(AssertionKind kind) {
     case AssertionKind::DoesNotTerminate: return "non-terminating";
     default: return "";
   }
-}
-
-bool isRefinement(AssertionKind kind) {
-  return kind == AssertionKind::Refines || kind == AssertionKind::DoesNotRefine || kind == AssertionKind::Equals ||
-         kind == AssertionKind::NotEqual;
 }
 
 const char* semanticsWord(bool timed) { return timed ? "timed" : "untimed"; }
@@ -301,8 +297,15 @@ AssertionResult verifyAssertion(const sema::Project& project, const AssertionEnt
   }
   const ast::AssertionDecl& a = *entry.assertion;
   result.semantics = timingWord(a.timing);
-  if (isRefinement(a.assertionKind))
-    return finished(std::move(result), AssertionVerdict::Unsupported, fmt::format("refinement is {}", kPart2));
+  if (needsProcesses(model, a)) {
+    // Refinement and csp-process subjects (part 2): each semantics the timing asks for.
+    std::vector<bool> semantics;
+    if (a.timing != ast::Timing::Timed) semantics.push_back(false);
+    if (a.timing != ast::Timing::Untimed) semantics.push_back(true);
+    for (const bool timed : semantics) result.results.push_back(verifyWithProcesses(project, entry, settings, timed));
+    combineResults(result);
+    return result;
+  }
 
   Plan plan;
   plan.assertion = &a;

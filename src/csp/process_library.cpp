@@ -26,6 +26,29 @@ Timed(OneStep) {
 }
 )";
 
+// The toolkit is parsed under a stand-in file id (SourceRange::cover ignores ranges without a
+// file, which would cut the raw process texts short) and then detached from it, so that no
+// diagnostic ever names a file that the caller's SourceManager does not have.
+constexpr FileId kToolkitFile = kNoFile - 1;
+
+void detach(Expr& e);
+void detach(Decl& d) {
+  d.range.file = d.nameRange.file = d.rawRange.file = kNoFile;
+  for (auto& p : d.params) detach(*p);
+  if (d.body) detach(*d.body);
+  for (auto& f : d.fields) detach(*f);
+  for (auto& c : d.constructors) {
+    c.range.file = kNoFile;
+    for (auto& f : c.fields) detach(*f);
+  }
+  for (auto& n : d.nested) detach(n);
+}
+void detach(Expr& e) {
+  e.range.file = kNoFile;
+  for (auto& k : e.kids) detach(*k);
+  for (auto& d : e.decls) detach(d);
+}
+
 void flatten(const Value& v, std::vector<Value>& out) {
   if (v.kind == Value::Kind::Dot) {
     for (const auto& x : v.items) flatten(x, out);
@@ -53,7 +76,8 @@ ProcessLibrary::ProcessLibrary(Evaluator& evaluator, DiagnosticEngine& diags, Mo
     : eval_(evaluator), diags_(diags), resolver_(resolver) {
   eval_.setHooks([this](std::string_view name) { return hookName(name); },
                  [this](const std::vector<Value>& members, std::string* error) { return hookEventSet(members, error); });
-  prelude_ = std::make_unique<Script>(parseScript(kNoFile, kToolkit, 0, diags_));
+  prelude_ = std::make_unique<Script>(parseScript(kToolkitFile, kToolkit, 0, diags_));
+  for (Decl& d : prelude_->decls) detach(d);
   eval_.load(*prelude_);
   std::map<std::string, bool, std::less<>> seen;
   bool ok = true;
@@ -150,8 +174,15 @@ bool ProcessLibrary::isProcessName(std::string_view name, int depth) {
 
 bool ProcessLibrary::isProcessExpr(const Expr& e, int depth) {
   switch (e.kind) {
-    case Expr::Kind::Name: return isProcessName(e.name, depth);
-    case Expr::Kind::Apply: return e.kids[0]->kind == Expr::Kind::Name && isProcessName(e.kids[0]->name, depth);
+    case Expr::Kind::Name:
+    case Expr::Kind::Apply: {
+      const Expr& head = e.kind == Expr::Kind::Name ? e : *e.kids[0];
+      if (head.kind != Expr::Kind::Name) return false;
+      if (isProcessName(head.name, depth)) return true;
+      // A qualified name defined nowhere is taken for a model element, so that using it
+      // reports "'N::O__' is not a process" rather than a failure of the name that uses it.
+      return head.name.find("::") != std::string::npos && !eval_.defines(head.name) && !globals_.count(head.name);
+    }
     case Expr::Kind::If: return isProcessExpr(*e.kids[1], depth) || isProcessExpr(*e.kids[2], depth);
     default: return false;
   }

@@ -127,10 +127,12 @@ class ProcessParser {
   }
 
   // ---- process levels -------------------------------------------------------------------------
-  ProcPtr proc() { return hiding(); }
+  ProcPtr proc() { return parallel(); }
 
+  // `P \ A` binds tighter than every binary operator (RoboTool writes `P \ A ; STOP`), but
+  // looser than prefix: `a -> P \ A` hides a too.
   ProcPtr hiding() {
-    ProcPtr p = parallel();
+    ProcPtr p = prefixed();
     while (at().isOp("\\")) {
       ++pos_;
       ExprPtr set = expressionUntil("a set of events to hide");
@@ -184,7 +186,7 @@ class ProcessParser {
   ProcPtr externalChoice() { return leftAssoc("[]", Proc::Kind::ExtChoice, &ProcessParser::interrupt); }
   ProcPtr interrupt() { return leftAssoc("/\\", Proc::Kind::Interrupt, &ProcessParser::timeout); }
   ProcPtr timeout() { return leftAssoc("[>", Proc::Kind::Timeout, &ProcessParser::sequence); }
-  ProcPtr sequence() { return leftAssoc(";", Proc::Kind::Seq, &ProcessParser::prefixed); }
+  ProcPtr sequence() { return leftAssoc(";", Proc::Kind::Seq, &ProcessParser::hiding); }
 
   // What the tokens from here start: a prefix (an event expression followed by `->`, `?` or
   // `!`), a guard (followed by `&`), or neither.
@@ -256,7 +258,7 @@ class ProcessParser {
       p->fields.push_back(std::move(f));
     }
     expectOp("->", "after the event of a prefix");
-    ProcPtr body = sequence();
+    ProcPtr body = prefixed();
     p->range = SourceRange::cover(start, body->range);
     p->kids.push_back(std::move(body));
     return p;
@@ -436,6 +438,8 @@ class ProcessParser {
     if (name == "prioritise" || name == "timed_priority") {
       auto args = argumentRanges();
       bool prio = name == "prioritise";
+      // `<` does not open a bracket for argumentRanges: the commas of `<A1, A2>` split it.
+      if (prio && args.size() > 2) args = {args[0], {args[1].first, args.back().second}};
       if (args.size() != (prio ? 2u : 1u)) fail(start, "'" + name + "' takes " + (prio ? "two arguments" : "one argument"));
       auto p = node(prio ? Proc::Kind::Prioritise : Proc::Kind::TimedPriority, start);
       p->kids.push_back(subProcess(args[0].first, args[0].second));

@@ -3,10 +3,11 @@
 // (Decl::Kind::UnparsedProcess, rawText/rawRange). Errors are diagnostics with code "CSPPROC" and
 // the exact range in the original file (the raw text's offsets are those of the file).
 //
-// Precedence, loosest first (FDR's): `if`/`let`/replicated operators (bodies extend as far as
-// possible), `\`, `|||` `[| A |]` `[ A || B ]`, `|~|`, `[]`, `/\`, `[>`, `;`, then the prefix
-// forms `e -> P` (body at the `;` level, so `a -> P ; Q` is `a -> (P ; Q)`) and `b & P`, then
-// renaming `P[[a <- b]]`, then atoms: STOP, SKIP, TSTOP, TSKIP, `RUN(A)`, `CHAOS(A)`, `WAIT(n)`,
+// Precedence, loosest first: `if`/`let`/replicated operators (bodies extend as far as
+// possible), `|||` `[| A |]` `[ A || B ]`, `|~|`, `[]`, `/\`, `[>`, `;`, `\` (RoboTool writes
+// `P \ A ; STOP`), then the prefix forms `e -> P` and `b & P` (whose bodies are prefix-level
+// terms, so `a -> P ; Q` is `(a -> P) ; Q`, the same process as `a -> (P ; Q)`), then renaming
+// `P[[a <- b]]`, then atoms: STOP, SKIP, TSTOP, TSKIP, `RUN(A)`, `CHAOS(A)`, `WAIT(n)`,
 // `prioritise(P, <A1, ...>)`, `timed_priority(P)`, `(P)`, and calls `N` / `N(args)`.
 #include <string_view>
 

@@ -249,8 +249,12 @@ uint32_t ProcessSystem::build(const Proc& p, uint32_t env) {
   switch (p.kind) {
     case PK::Stop: return stop(t);
     case PK::Skip: return leaf(K::Skip, t);
-    case PK::TStop: return stop(true);
-    case PK::TSkip: return leaf(K::Skip, true);
+    case PK::TStop:
+      if (!tock_) event("tock");
+      return stop(true);
+    case PK::TSkip:
+      if (!tock_) event("tock");
+      return leaf(K::Skip, true);
     case PK::Prefix: return intern(Node{K::Prefix, t, env, 0, 0, 0, &p});
     case PK::Guard: {
       Value c = evaluateOrThrow(p.expr(0), env);

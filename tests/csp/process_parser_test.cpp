@@ -26,28 +26,35 @@ TEST(CspProcessParser, ErrorsNamePositions) {
             "2:23 CSPPROC expected ':' after the bound name of a replicated operator, found '->'");
   EXPECT_EQ(firstError("", "channel a\nP = if true then a -> STOP\n"),
             "2:27 CSPPROC expected 'else' in a conditional process, found the end of the process");
-  EXPECT_EQ(firstError("", "channel a\nP = a -> (STOP [] a -> STOP\nQ = STOP\n").substr(0, 4), "2:10");
+  EXPECT_EQ(firstError("", "channel a\nP = a -> (STOP [] a -> STOP\nQ = STOP\n"),
+            "2:28 CSPPROC expected ')' to close '(', found the end of the process");
   EXPECT_EQ(firstError("", "channel a\nP = RUN({a}, {a})\n"), "2:5 CSPPROC 'RUN' takes one argument");
   EXPECT_EQ(firstError("", "channel a\nP = a -> STOP [| {a} STOP\n").substr(0, 5), "2:22 ");
 }
 
 TEST(CspProcessParser, OffsetsMapIntoTheEnclosingFile) {
   std::string prefix = "csp Spec csp-begin\n-- a comment\n";
-  EXPECT_EQ(firstError(prefix, "channel a\nP = a -> \n"), "4:10 CSPPROC expected a process, found the end of the process");
+  EXPECT_EQ(firstError(prefix, "channel a\nP = a -> \n"), "4:9 CSPPROC expected a process, found the end of the process");
   EXPECT_EQ(firstError(prefix, "channel a\nP = let\n  Q = a -> ->\nwithin Q\n").substr(0, 5), "5:12 ");
 }
 
 TEST(CspProcessParser, PrecedenceAndShapes) {
   DiagnosticEngine diags;
   auto parse = [&](std::string_view text) { return parseProcess(kNoFile, text, 0, false, diags); };
-  auto p = parse("a -> P ; Q [] b -> R");  // (a -> (P ; Q)) [] (b -> R)
+  auto p = parse("a -> P ; Q [] b -> R");  // ((a -> P) ; Q) [] (b -> R)
   ASSERT_TRUE(p);
   ASSERT_EQ(p->kind, Proc::Kind::ExtChoice);
-  EXPECT_EQ(p->kids[0]->kind, Proc::Kind::Prefix);
-  EXPECT_EQ(p->kids[0]->kids[0]->kind, Proc::Kind::Seq);
-  p = parse("P ||| Q \\ {a}");  // hiding binds loosest
+  ASSERT_EQ(p->kids[0]->kind, Proc::Kind::Seq);
+  EXPECT_EQ(p->kids[0]->kids[0]->kind, Proc::Kind::Prefix);
+  EXPECT_EQ(p->kids[1]->kind, Proc::Kind::Prefix);
+  p = parse("P ||| Q \\ {a}");  // hiding binds tighter than the binary operators
   ASSERT_TRUE(p);
-  EXPECT_EQ(p->kind, Proc::Kind::Hide);
+  ASSERT_EQ(p->kind, Proc::Kind::Interleave);
+  EXPECT_EQ(p->kids[1]->kind, Proc::Kind::Hide);
+  p = parse("P \\ {|a|} ; STOP");  // as RoboTool writes it
+  ASSERT_TRUE(p);
+  ASSERT_EQ(p->kind, Proc::Kind::Seq);
+  EXPECT_EQ(p->kids[0]->kind, Proc::Kind::Hide);
   p = parse("P [| {a} |] Q |~| R");  // |~| binds tighter than parallel
   ASSERT_TRUE(p);
   ASSERT_EQ(p->kind, Proc::Kind::Parallel);

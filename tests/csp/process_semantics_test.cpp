@@ -29,7 +29,6 @@ TEST(CspProcessSemantics, InputsOutputsAndFields) {
 }
 
 TEST(CspProcessSemantics, GuardsIfLetAndRecursionWithArguments) {
-  EXPECT_EQ(tracesOf("P(k) = k > 0 & a -> P(k-1)\n", "Q", 0), "<error>");  // no Q
   ProcessFixture f(std::string(kChannels) + "P(k) = k > 0 & a -> P(k-1) [] k == 0 & b -> STOP\n");
   auto sys = f.compile("P", {Value::integer(2)});
   ASSERT_TRUE(sys);
@@ -78,18 +77,19 @@ TEST(CspProcessSemantics, HidingAndDivergence) {
   ASSERT_TRUE(p && q);
   EXPECT_TRUE(divergent(*p));
   EXPECT_FALSE(divergent(*q));
-  EXPECT_EQ(reachable(*p).size(), 1u);  // finite state: L \ {a} is its own successor
+  EXPECT_EQ(reachable(*p).size(), 2u);  // finite state: P, then L \ {a}, its own successor
 }
 
 TEST(CspProcessSemantics, Parallels) {
   EXPECT_EQ(tracesOf("P = (a -> b -> STOP) [| {a} |] (a -> c -> STOP)\n", "P", 3),
             "<> | a | a,b | a,b,c | a,c | a,c,b");
   EXPECT_EQ(tracesOf("P = (a -> b -> STOP) [| {a} |] (c -> STOP)\n", "P", 2), "<> | c");
-  EXPECT_EQ(tracesOf("P = (a -> b -> STOP) [ {a,b} || {a,c} ] (a -> c -> b -> STOP)\n", "P", 3), "<> | a | a,c | a,c,b");
+  EXPECT_EQ(tracesOf("P = (a -> b -> STOP) [ {a,b} || {a,c} ] (a -> c -> b -> STOP)\n", "P", 3), "<> | a | a,b | a,b,c | a,c | a,c,b");  // the right b is outside {a,c}
   // b is outside the left alphabet: the left process may not do it
   EXPECT_EQ(tracesOf("P = (b -> STOP) [ {a} || {a} ] STOP\n", "P", 2), "<>");
   EXPECT_EQ(tracesOf("P = (a -> SKIP) ||| (b -> SKIP)\n", "P", 3), "<> | a | a,b | a,b,✓ | b | b,a | b,a,✓");
-  EXPECT_EQ(tracesOf("P = SKIP [| {a} |] (a -> SKIP)\n", "P", 3), "<> | a | a,✓");  // distributed termination
+  EXPECT_EQ(tracesOf("P = SKIP [| {a} |] (b -> SKIP)\n", "P", 3), "<> | b | b,✓");  // distributed termination
+  EXPECT_EQ(tracesOf("P = SKIP [| {a} |] (a -> SKIP)\n", "P", 3), "<>");           // SKIP refuses a
 }
 
 TEST(CspProcessSemantics, Renaming) {

@@ -45,7 +45,7 @@ TEST(CspProcessTimed, InterleavingSynchronisesTock) {
   auto sys = f.compile("P");
   ASSERT_TRUE(sys);
   // One tock passes for both sides: a tock never leads to a state where only one side moved on.
-  EXPECT_EQ(reachable(*sys).size(), 4u);
+  EXPECT_EQ(reachable(*sys).size(), 5u);  // P, then the four pairs of (waiting, done)
   EXPECT_EQ(traces(*sys, 2), "<> | a | a,b | a,tock | b | b,a | b,tock | tock | tock,a | tock,b | tock,tock");
 }
 
@@ -108,7 +108,7 @@ TEST(CspProcessModel, EmbeddedElementHiddenAndComposed) {
   EXPECT_EQ(f.traces("All", 1), "<> | M::e.in | M::e.out | M::f.in.0 | M::f.in.1");
   auto both = f.compile("Both");
   ASSERT_TRUE(both);
-  EXPECT_EQ(reachable(*both).size(), 2u);  // the product is as small as the machine
+  EXPECT_EQ(reachable(*both).size(), 3u);  // Both, then the two states of the machine
 }
 
 TEST(CspProcessModel, RenamingAModelElement) {

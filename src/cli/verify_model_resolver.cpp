@@ -1,0 +1,196 @@
+#include "cli/verify_model_resolver.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+
+#include "cli/verify_target.h"
+#include "semantics/system_build.h"
+#include "semantics/value.h"
+
+namespace rc::cli {
+
+std::string channelOfEvent(std::string_view event, std::vector<std::string>* fields) {
+  std::size_t scope = event.rfind("::");
+  std::size_t dot = event.find('.', scope == std::string_view::npos ? 0 : scope + 2);
+  if (dot == std::string_view::npos) return std::string(event);
+  if (fields) {
+    // Fields are separated by dots outside brackets: `(1, 2)`, `<0, 1>` and `{…}` stay whole.
+    std::string current;
+    int depth = 0;
+    for (char ch : event.substr(dot + 1)) {
+      if (ch == '(' || ch == '<' || ch == '{') ++depth;
+      if (ch == ')' || ch == '>' || ch == '}') --depth;
+      if (ch == '.' && depth == 0) {
+        fields->push_back(current);
+        current.clear();
+      } else {
+        current += ch;
+      }
+    }
+    fields->push_back(current);
+  }
+  return std::string(event.substr(0, dot));
+}
+
+namespace {
+
+// A field of an event name as a CSP value: numbers and booleans as such, anything else (`in`,
+// `Pkg_Enum_Lit`, `(1, 2)`) as a name whose text prints back to the same spelling.
+csp::Value fieldValue(const std::string& text) {
+  if (text == "true") return csp::Value::boolean(true);
+  if (text == "false") return csp::Value::boolean(false);
+  bool numeric = !text.empty();
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (!(std::isdigit(static_cast<unsigned char>(text[i])) || (i == 0 && text[i] == '-' && text.size() > 1)))
+      numeric = false;
+  if (numeric) return csp::Value::integer(std::stoll(text));
+  return csp::Value::name(text);
+}
+
+const char* const kProcessSuffixes[] = {"::O__", "::D__"};
+
+}  // namespace
+
+ModelResolver::ModelResolver(const sema::Project& project, BuildRequest base) : project_(project), base_(std::move(base)) {
+  indexElements();
+}
+
+ModelResolver::~ModelResolver() = default;
+
+void ModelResolver::indexElements() {
+  const sema::Model& model = project_.model;
+  for (const auto& [decl, qualified] : model.qualifiedName) {
+    if (!decl || !isBehaviouralElement(*decl)) continue;
+    if (model.isBuiltin(model.fileOf.count(decl) ? model.fileOf.at(decl) : nullptr)) continue;
+    elements_[semantics::roboToolName(model, *decl)] = decl;
+  }
+}
+
+const ast::Decl* ModelResolver::elementNamed(std::string_view name) {
+  auto it = elements_.find(name);
+  return it == elements_.end() ? nullptr : it->second;
+}
+
+const std::vector<std::string>* ModelResolver::eventsOf(const ast::Decl* element) {
+  if (auto it = events_.find(element); it != events_.end()) return &it->second;
+  BuildRequest request = base_;
+  request.element = element;
+  request.observedClock = nullptr;
+  BuiltSystem built = buildElementSystem(project_, request);
+  warnings_.insert(warnings_.end(), built.warnings.begin(), built.warnings.end());
+  if (!built.system) return nullptr;
+  std::vector<std::string>& names = events_[element];
+  for (check::EventId e = 0; e < built.system->eventCount(); ++e) {
+    std::string_view n = built.system->eventName(e);
+    if (n != "tock") names.emplace_back(n);
+  }
+  return &names;
+}
+
+std::vector<std::string> ModelResolver::channelNames() {
+  std::vector<std::string> out;
+  std::vector<std::vector<csp::Value>> ignored;
+  for (const auto& [name, decl] : elements_) {
+    const auto* events = eventsOf(decl);
+    if (!events) continue;
+    for (const auto& e : *events) {
+      std::string ch = channelOfEvent(e);
+      if (out.empty() || out.back() != ch) out.push_back(ch);
+    }
+  }
+  if (base_.timed) out.push_back("tock");
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+bool ModelResolver::channelEvents(std::string_view name, std::vector<std::vector<csp::Value>>& out) {
+  if (name == "tock") {
+    if (!base_.timed) return false;
+    out = {{}};
+    return true;
+  }
+  // The channel's element is its name without the last `::part`.
+  std::size_t scope = name.rfind("::");
+  if (scope == std::string_view::npos) return false;
+  const ast::Decl* element = elementNamed(name.substr(0, scope));
+  if (!element) return false;
+  const auto* events = eventsOf(element);
+  if (!events) return false;
+  bool found = false;
+  for (const auto& e : *events) {
+    std::vector<std::string> fields;
+    if (channelOfEvent(e, &fields) != name) continue;
+    if (e.size() == name.size()) fields.clear();
+    std::vector<csp::Value> values;
+    for (const auto& f : fields) values.push_back(fieldValue(f));
+    out.push_back(std::move(values));
+    found = true;
+  }
+  return found;
+}
+
+std::optional<csp::Value> ModelResolver::value(std::string_view name) {
+  if (name == "in" || name == "out") return csp::Value::name(std::string(name));
+  const sema::Model& model = project_.model;
+  for (const auto& f : model.files)
+    for (const auto& it : f->items)
+      if (const auto* e = ast::as<ast::EnumDecl>(it.get()))
+        for (std::size_t k = 0; k < e->literals.size(); ++k)
+          if (semantics::enumLiteralEventName(e, static_cast<std::int64_t>(k), model) == name)
+            return csp::Value::name(std::string(name));
+  return std::nullopt;
+}
+
+bool ModelResolver::isProcess(std::string_view name) {
+  for (const char* suffix : kProcessSuffixes) {
+    std::string_view s(suffix);
+    if (name.size() > s.size() && name.substr(name.size() - s.size()) == s &&
+        elementNamed(name.substr(0, name.size() - s.size())))
+      return true;
+  }
+  return false;
+}
+
+std::unique_ptr<check::TransitionSystem> ModelResolver::process(std::string_view name,
+                                                                const std::vector<csp::Value>& args,
+                                                                std::string* error) {
+  (void)args;  // id__ and the constants: the constants come from the instantiation instead
+  const ast::Decl* element = nullptr;
+  for (const char* suffix : kProcessSuffixes) {
+    std::string_view s(suffix);
+    if (name.size() > s.size() && name.substr(name.size() - s.size()) == s)
+      element = elementNamed(name.substr(0, name.size() - s.size()));
+  }
+  if (!element) {
+    if (error) *error = fmt::format("'{}' is not the process of a model element (O__ or D__)", name);
+    return nullptr;
+  }
+  BuildRequest request = base_;
+  request.element = element;
+  request.observedClock = nullptr;
+  keep_.push_back(buildElementSystem(project_, request));
+  BuiltSystem& built = keep_.back();
+  warnings_.insert(warnings_.end(), built.warnings.begin(), built.warnings.end());
+  if (!built.system) {
+    if (error) *error = built.error;
+    return nullptr;
+  }
+  // The caller owns the system; the instantiation it refers to stays here.
+  return std::move(built.system);
+}
+
+bool ModelResolver::eventSet(std::string_view name, std::vector<std::string>& eventNames) {
+  constexpr std::string_view kSuffix = "::sem__events";
+  if (name.size() <= kSuffix.size() || name.substr(name.size() - kSuffix.size()) != kSuffix) return false;
+  const ast::Decl* element = elementNamed(name.substr(0, name.size() - kSuffix.size()));
+  if (!element) return false;
+  const auto* events = eventsOf(element);
+  if (!events) return false;
+  eventNames = *events;
+  return true;
+}
+
+}  // namespace rc::cli

@@ -1,0 +1,56 @@
+// The RoboChart side of CSP processes in assertion files (decisions.md §4): csp knows nothing
+// of RoboChart and asks this resolver for the model's channels, values, element processes
+// (`Pkg::Stm::O__(…)`) and alphabets (`…::sem__events`), which it answers with the semantics
+// of the elements, instantiated for the assertion being checked.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/verify_build.h"
+#include "csp/process_resolver.h"
+
+namespace rc::cli {
+
+class ModelResolver final : public csp::ModelResolver {
+ public:
+  // `base` gives the semantics, the assertion file and the instantiation sources; its element
+  // is replaced per request.
+  ModelResolver(const sema::Project& project, BuildRequest base);
+  ~ModelResolver() override;
+
+  std::vector<std::string> channelNames() override;
+  bool channelEvents(std::string_view name, std::vector<std::vector<csp::Value>>& out) override;
+  std::optional<csp::Value> value(std::string_view name) override;
+  bool isProcess(std::string_view name) override;
+  std::unique_ptr<check::TransitionSystem> process(std::string_view name, const std::vector<csp::Value>& args,
+                                                   std::string* error) override;
+  bool eventSet(std::string_view name, std::vector<std::string>& eventNames) override;
+
+  // Instantiation and build warnings met so far.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // The element whose RoboTool name is `name` (`test1::S`, `pkg::C::stm_ref`), or null.
+  const ast::Decl* elementNamed(std::string_view name);
+
+ private:
+  // The events of an element (built once, cached).
+  const std::vector<std::string>* eventsOf(const ast::Decl* element);
+  void indexElements();
+
+  const sema::Project& project_;
+  BuildRequest base_;
+  std::map<std::string, const ast::Decl*, std::less<>> elements_;  // RoboTool name → element
+  std::map<const ast::Decl*, std::vector<std::string>> events_;
+  std::map<std::string, std::vector<std::vector<csp::Value>>, std::less<>> channels_;
+  bool channelsIndexed_ = false;
+  std::vector<BuiltSystem> keep_;  // instantiations of the processes handed out
+  std::vector<std::string> warnings_;
+};
+
+// `test1::S::a.in.0` → `test1::S::a`; the fields after it, `in` and `0`.
+std::string channelOfEvent(std::string_view event, std::vector<std::string>* fields = nullptr);
+
+}  // namespace rc::cli
