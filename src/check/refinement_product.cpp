@@ -22,14 +22,23 @@ RefinementProduct::RefinementProduct(NormalForm& normal, TransitionSystem& spec,
                                      RefinementModel model)
     : normal_(normal), impl_(impl), model_(model), implWidth_(impl.stateWidth()),
       offeredStamp_(spec.eventCount() + 1, 0) {
-  std::unordered_map<std::string_view, EventId> specByName;
-  for (EventId e = 0; e < spec.eventCount(); ++e) specByName.emplace(spec.eventName(e), e);
+  for (EventId e = 0; e < spec.eventCount(); ++e) specByName_.emplace(std::string(spec.eventName(e)), e);
   toSpec_.assign(impl.eventCount(), kTau);
   for (EventId e = 0; e < impl.eventCount(); ++e)
-    if (auto found = specByName.find(impl.eventName(e)); found != specByName.end()) toSpec_[e] = found->second;
+    if (auto found = specByName_.find(std::string(impl.eventName(e))); found != specByName_.end())
+      toSpec_[e] = found->second;
   implTock_ = tockOf(impl);
   specTock_ = tockOf(spec);
   if (implTock_ != kTau) toSpec_[implTock_] = specTock_;  // tock matches tock whatever its name
+}
+
+Label RefinementProduct::mapEvent(Label implEvent) {
+  while (toSpec_.size() <= implEvent) {
+    const auto e = static_cast<EventId>(toSpec_.size());
+    auto found = specByName_.find(std::string(impl_.eventName(e)));
+    toSpec_.push_back(found != specByName_.end() ? found->second : kTau);
+  }
+  return toSpec_[implEvent];
 }
 
 NodeId RefinementProduct::nodeOf(std::string_view pair) {
@@ -105,7 +114,7 @@ void RefinementProduct::forEachSuccessor(std::string_view pair, SuccessorCallbac
       emit(callback, kTau, node, next);
       return;
     }
-    const Label spec = label == kTick ? kTick : toSpec_[label];
+    const Label spec = label == kTick ? kTick : mapEvent(label);
     if (label == kTick) stable = false;
     else if (spec != kTau) offeredStamp_[spec] = generation_;
     const NodeId successor = spec == kTau ? kNoNode : normal_.successor(node, spec);

@@ -64,6 +64,10 @@ class RefinementProduct final : public TransitionSystem {
   RefinementModel model_;
   std::size_t implWidth_;
   std::vector<Label> toSpec_;  // impl event -> spec event, kTau when the spec lacks it
+  // Spec events by name, to map implementation events that appear during the search (a CSP
+  // process registers its events as it meets them).
+  std::unordered_map<std::string, EventId> specByName_;
+  Label mapEvent(Label implEvent);
   Label implTock_ = kTau, specTock_ = kTau;
   // Scratch for one expansion.
   std::vector<Out> outs_;

@@ -894,9 +894,11 @@ void ProcessSystem::initialState(std::string& out) {
 void ProcessSystem::forEachSuccessor(std::string_view state, check::SuccessorCallback callback) {
   uint32_t node = 0;
   std::memcpy(&node, state.data(), 4);
-  const std::vector<Tr> ts = transitions(node);  // a copy: the callback may not re-enter, but tables grow
+  size_t count = transitions(node).size();
   char bytes[4];
-  for (const Tr& t : ts) {
+  for (size_t i = 0; i < count; ++i) {
+    // Indexed, not by reference: a callback that explores other states may grow the tables.
+    const Tr t = trans_[node][i];
     std::memcpy(bytes, &t.target, 4);
     callback(t.label, std::string_view(bytes, 4));
   }

@@ -12,6 +12,23 @@ namespace rc::semantics {
 
 using namespace ast;
 
+namespace {
+
+// The caller's variable an operation frame's `decl` stands for: the same declaration (a shared
+// interface), or — for a variable the operation requires — the caller's variable of that name
+// (test13: IncrementI requires `i` through an interface; the calling machine declares its own).
+int callerVariable(const MachineDef& caller, const MachineDef& operation, const ast::Decl* decl) {
+  if (auto it = caller.variableIndex.find(decl); it != caller.variableIndex.end()) return it->second;
+  if (std::find(operation.sharedVariables.begin(), operation.sharedVariables.end(), decl) ==
+      operation.sharedVariables.end())
+    return kNone;
+  for (std::size_t i = 0; i < caller.variables.size(); ++i)
+    if (caller.variables[i]->name.text == decl->name.text) return static_cast<int>(i);
+  return kNone;
+}
+
+}  // namespace
+
 class MachineStepper::Env final : public Environment {
  public:
   // Reads only: guards are evaluated on the configuration itself, never on a copy.
@@ -32,9 +49,9 @@ class MachineStepper::Env final : public Environment {
     // reached through a shared interface).
     auto& stack = c_.instances[instance_];
     for (std::size_t k = stack.size() - 1; k-- > 0;) {
-      const MachineDef& below = s_.defOf(stack[k]);
-      if (auto it = below.variableIndex.find(decl); it != below.variableIndex.end()) {
-        out = stack[k].vars[it->second];
+      const int index = callerVariable(s_.defOf(stack[k]), s_.defOf(stack[k + 1]), decl);
+      if (index != kNone) {
+        out = stack[k].vars[index];
         return true;
       }
     }
@@ -304,9 +321,9 @@ bool MachineStepper::assignName(Config& c, int instance, const QualifiedName& na
   }
   auto& stack = c.instances[instance];
   for (std::size_t k = stack.size() - 1; k-- > 0;) {
-    const MachineDef& below = defOf(stack[k]);
-    if (auto it = below.variableIndex.find(d); it != below.variableIndex.end()) {
-      stack[k].vars[it->second] = v;
+    const int index = callerVariable(defOf(stack[k]), defOf(stack[k + 1]), d);
+    if (index != kNone) {
+      stack[k].vars[index] = v;
       return true;
     }
   }
