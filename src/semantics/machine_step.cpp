@@ -863,16 +863,24 @@ void MachineStepper::moves(const Config& c, int instance, const Sink& sink) {
   const MachineDef& def = defOf(f);
   // An operation called from a during action can be interrupted by the transitions of the
   // frames below it, which abandon the operation.
-  if (c.instances[instance].size() > 1 && f.caller >= 0) {
-    Scratch belowScratch(*this, c, instance);
-    Config& below = belowScratch.config();
-    auto& stack = below.instances[instance];
-    while (stack.size() > 1 && stack.back().caller >= 0) {
-      stack.pop_back();
-      const Frame& g = stack.back();
-      if (g.mode == Mode::Stable)
-        for (int n : pathOf(g))
-          for (int t : defOf(g).nodes[n].outgoing) offerTransition(below, instance, t, sink);
+  // Every frame that called from a during action (its caller's `caller` mark) can be
+  // interrupted, whatever the frames above it called from their own actions.
+  if (c.instances[instance].size() > 1) {
+    bool interruptible = false;
+    for (std::size_t k = 1; k < c.instances[instance].size(); ++k)
+      interruptible = interruptible || c.instances[instance][k].caller >= 0;
+    if (interruptible) {
+      Scratch belowScratch(*this, c, instance);
+      Config& below = belowScratch.config();
+      auto& stack = below.instances[instance];
+      while (stack.size() > 1) {
+        const bool calledFromDuring = stack.back().caller >= 0;
+        stack.pop_back();
+        const Frame& g = stack.back();
+        if (calledFromDuring && g.mode == Mode::Stable)
+          for (int n : pathOf(g))
+            for (int t : defOf(g).nodes[n].outgoing) offerTransition(below, instance, t, sink);
+      }
     }
   }
   switch (f.mode) {
