@@ -6,6 +6,7 @@
 #include <cctype>
 
 #include "cli/verify_target.h"
+#include "semantics/members.h"
 #include "semantics/system_build.h"
 #include "semantics/value.h"
 
@@ -154,10 +155,35 @@ bool ModelResolver::isProcess(std::string_view name) {
   return false;
 }
 
+namespace {
+
+// The constants of an element in the order RoboTool lists them as parameters of its processes
+// (`O__(id__, c1, c2, …)`): declaration order, machines and operations in the order the element
+// names them (navigation csp-gen: `D__(id__, const_…_slidingWindowSize, …)`).
+void collectConstants(const sema::Model& model, const ast::Decl* d, std::vector<const ast::VarDecl*>& out,
+                      std::vector<const ast::Decl*>& seen) {
+  d = semantics::dereference(model, d);
+  if (!d || std::find(seen.begin(), seen.end(), d) != seen.end()) return;
+  seen.push_back(d);
+  const auto* c = ast::as<ast::ContainerDecl>(d);
+  if (!c) return;
+  for (const auto& item : c->items) {
+    if (const auto* vl = ast::as<ast::VarList>(item.get()); vl && vl->isConst) {
+      for (const auto& v : vl->vars)
+        if (std::find(out.begin(), out.end(), v.get()) == out.end()) out.push_back(v.get());
+    } else if (const auto* r = ast::as<ast::ReferenceDecl>(item.get())) {
+      if (r->refKind != ast::RefKind::Rref) collectConstants(model, r, out, seen);
+    } else if (item->kind == ast::ItemKind::StateMachine || item->kind == ast::ItemKind::Operation) {
+      collectConstants(model, static_cast<const ast::Decl*>(item.get()), out, seen);
+    }
+  }
+}
+
+}  // namespace
+
 std::unique_ptr<check::TransitionSystem> ModelResolver::process(std::string_view name,
                                                                 const std::vector<csp::Value>& args,
                                                                 std::string* error) {
-  (void)args;  // id__ and the constants: the constants come from the instantiation instead
   const ast::Decl* element = nullptr;
   for (const char* suffix : kProcessSuffixes) {
     std::string_view s(suffix);
@@ -171,6 +197,23 @@ std::unique_ptr<check::TransitionSystem> ModelResolver::process(std::string_view
   BuildRequest request = base_;
   request.element = element;
   request.observedClock = nullptr;
+  // The arguments after id__ are the element's constants, in RoboTool's order.
+  if (args.size() > 1) {
+    std::vector<const ast::VarDecl*> constants;
+    std::vector<const ast::Decl*> seen;
+    collectConstants(project_.model, element, constants, seen);
+    if (constants.size() != args.size() - 1) {
+      if (error)
+        *error = fmt::format("'{}' takes id__ and {} constant{}, but {} argument{} given", name, constants.size(),
+                             constants.size() == 1 ? "" : "s", args.size(), args.size() == 1 ? " is" : "s are");
+      return nullptr;
+    }
+    for (std::size_t k = 0; k < constants.size(); ++k) {
+      auto qn = project_.model.qualifiedName.find(constants[k]);
+      if (qn == project_.model.qualifiedName.end()) continue;
+      request.sets.emplace_back(qn->second, csp::toString(args[k + 1]));
+    }
+  }
   keep_.push_back(buildElementSystem(project_, request));
   BuiltSystem& built = keep_.back();
   warnings_.insert(warnings_.end(), built.warnings.begin(), built.warnings.end());

@@ -37,7 +37,8 @@ struct Proc {
     Hide,           // kids[0] \ exprs[0]
     Parallel,       // kids[0] [| exprs[0] |] kids[1]
     AlphaParallel,  // kids[0] [ exprs[0] || exprs[1] ] kids[1]
-    RepExtChoice, RepIntChoice, RepInterleave,  // pattern : exprs[0] @ kids[0]
+    RepExtChoice, RepIntChoice, RepInterleave, RepSeq,  // pattern : exprs[0] @ kids[0]
+    RepParallel,    // [| exprs[1] |] pattern : exprs[0] @ kids[0]
     Rename,         // kids[0] [[ renames ]], generators in exprs
     Run, Chaos, Wait,  // exprs[0]
     Prioritise,     // kids[0], exprs[0] = the sequence of sets

@@ -17,7 +17,7 @@ bool isCloseBracket(const Token& t) { return t.isOp(")") || t.isOp("}") || t.isO
 // expression parts of a process (event expressions, guards, sets) at bracket depth 0.
 bool isProcessOperator(const Token& t) {
   static constexpr std::string_view kOps[] = {"[]", "|~|", "|||", "[|", "|]", "[>", "/\\", ";", "\\", "[[", "]]",
-                                              "||", "@",  "[",   "]",  "->", "&",  "?",  "!",  ",", ")",  "}",  "|}"};
+                                              "||", "@",  "[",   "]",  "->", "&",  "?",  "!",  ")",  "}",  "|}"};
   if (t.kind == Tok::End) return true;
   if (t.isKw("within") || t.isKw("then") || t.isKw("else")) return true;
   if (t.kind != Tok::Op) return false;
@@ -44,7 +44,11 @@ class ProcessParser {
     try {
       if (lexErrors(before)) return nullptr;
       ProcPtr p = proc();
-      if (!at().is(Tok::End, "") && at().kind != Tok::End) fail(at().range, "unexpected '" + at().text + "' after the process");
+      if (at().kind != Tok::End) {
+        if (at().isOp("/") && at(1).isOp("+"))
+          fail(at().range, "'" + at().text + at(1).text + "' is not supported");
+        fail(at().range, "unexpected '" + at().text + "' after the process");
+      }
       return p;
     } catch (const ParseError&) {
       return nullptr;
@@ -158,6 +162,7 @@ class ProcessParser {
         p = binary(Proc::Kind::Parallel, std::move(p), std::move(r));
         p->exprs.push_back(std::move(set));
       } else if (at().isOp("[")) {
+        if (at(1).isOp("+")) fail(at().range, "'[+ ... +]' is not supported");
         ++pos_;
         ExprPtr a = expressionUntilOp("||", "the left alphabet");
         expectOp("||", "in '[ A || B ]'");
@@ -208,7 +213,9 @@ class ProcessParser {
     const Token& t = at();
     if (t.isKw("if")) return conditional();
     if (t.isKw("let")) return let();
-    if (t.isOp("[]") || t.isOp("|~|") || t.isOp("|||")) return replicated();
+    if (t.isOp("[]") || t.isOp("|~|") || t.isOp("|||") || t.isOp(";") || t.isOp("[|")) return replicated();
+    if (t.isOp("||") || t.isOp("[") || t.isOp("/\\"))
+      fail(t.range, "the replicated form of '" + t.text + "' is not supported");
     if (isProcessKeyword(t)) return renamed();
     // `(P)` is a process in brackets unless a prefix or a guard follows: `(n >= 4) & P`.
     if (t.isOp("(") && classify() == Start::Other) return renamed();
@@ -310,13 +317,24 @@ class ProcessParser {
 
   ProcPtr replicated() {
     SourceRange start = at().range;
-    Proc::Kind kind = at().isOp("[]") ? Proc::Kind::RepExtChoice : at().isOp("|~|") ? Proc::Kind::RepIntChoice : Proc::Kind::RepInterleave;
+    const Token& op = at();
+    Proc::Kind kind = op.isOp("[]")    ? Proc::Kind::RepExtChoice
+                      : op.isOp("|~|") ? Proc::Kind::RepIntChoice
+                      : op.isOp("|||") ? Proc::Kind::RepInterleave
+                      : op.isOp(";")   ? Proc::Kind::RepSeq
+                                       : Proc::Kind::RepParallel;
     ++pos_;
+    ExprPtr sync;
+    if (kind == Proc::Kind::RepParallel) {
+      sync = expressionUntilOp("|]", "a synchronisation set");
+      expectOp("|]", "to close '[|'");
+    }
     auto p = node(kind, start);
     p->pattern = expressionUntilOp(":", "a bound name");
     expectOp(":", "after the bound name of a replicated operator");
     p->exprs.push_back(expressionUntilOp("@", "the set a replicated operator ranges over"));
     expectOp("@", "after the set of a replicated operator");
+    if (sync) p->exprs.push_back(std::move(sync));
     ProcPtr body = proc();
     p->range = SourceRange::cover(start, body->range);
     p->kids.push_back(std::move(body));
@@ -328,7 +346,8 @@ class ProcessParser {
     while (at().isOp("[[")) {
       ++pos_;
       auto r = node(Proc::Kind::Rename, p->range);
-      auto stop = [](const Token& t) { return t.isOp("<-") || t.isOp("|") || t.isOp("]]"); };
+      // Commas separate pairs (a sequence `<1, 2>` in a renaming would need brackets).
+      auto stop = [](const Token& t) { return t.isOp("<-") || t.isOp("|") || t.isOp("]]") || t.isOp(","); };
       for (;;) {
         size_t fe = expressionEnd(pos_, stop);
         ExprPtr from = expressionOf(pos_, fe, "an event to rename");
@@ -344,16 +363,20 @@ class ProcessParser {
       if (at().isOp("|")) {  // comprehension: generators and conditions
         ++pos_;
         for (;;) {
-          size_t e1 = expressionEnd(pos_, [](const Token& t) { return t.isOp("<-") || t.isOp("]]"); });
+          auto genStop = [](const Token& t) { return t.isOp("<-") || t.isOp("]]") || t.isOp(","); };
+          size_t e1 = expressionEnd(pos_, genStop);
           if (toks_[e1].isOp("<-")) {
             auto g = std::make_unique<Expr>(Expr::Kind::Generator, toks_[pos_].range);
             g->kids.push_back(expressionOf(pos_, e1, "a pattern"));
             pos_ = e1 + 1;
-            g->kids.push_back(expressionUntil("a set"));
+            size_t e2 = expressionEnd(pos_, genStop);
+            g->kids.push_back(expressionOf(pos_, e2, "a set"));
+            pos_ = e2;
             g->range = SourceRange::cover(g->kids[0]->range, g->kids[1]->range);
             r->exprs.push_back(std::move(g));
           } else {
-            r->exprs.push_back(expressionUntil("a condition"));
+            r->exprs.push_back(expressionOf(pos_, e1, "a condition"));
+            pos_ = e1;
           }
           if (!at().isOp(",")) break;
           ++pos_;
@@ -375,12 +398,15 @@ class ProcessParser {
       ++pos_;
       return out;
     }
-    int depth = 0;
+    int depth = 0, sequences = 0;  // `<` opens a sequence where an operand starts: `P(<1, 2>)`
     size_t start = pos_;
     for (;; ++pos_) {
       const Token& t = at();
       if (t.kind == Tok::End) fail(toks_[start - 1].range, "unclosed '(' of an argument list");
-      if (depth == 0 && (t.isOp(",") || t.isOp(")"))) {
+      const Token& before = toks_[pos_ - 1];
+      if (t.isOp("<") && (before.isOp("(") || before.isOp(",") || before.isOp("<") || before.isOp("^"))) ++sequences;
+      else if (t.isOp(">") && sequences > 0) --sequences;
+      if (depth == 0 && (t.isOp(")") || (t.isOp(",") && sequences == 0))) {
         out.emplace_back(start, pos_);
         if (start == pos_) fail(t.range, "expected an argument, found " + describe(t));
         bool done = t.isOp(")");
@@ -438,8 +464,7 @@ class ProcessParser {
     if (name == "prioritise" || name == "timed_priority") {
       auto args = argumentRanges();
       bool prio = name == "prioritise";
-      // `<` does not open a bracket for argumentRanges: the commas of `<A1, A2>` split it.
-      if (prio && args.size() > 2) args = {args[0], {args[1].first, args.back().second}};
+
       if (args.size() != (prio ? 2u : 1u)) fail(start, "'" + name + "' takes " + (prio ? "two arguments" : "one argument"));
       auto p = node(prio ? Proc::Kind::Prioritise : Proc::Kind::TimedPriority, start);
       p->kids.push_back(subProcess(args[0].first, args[0].second));

@@ -310,12 +310,22 @@ uint32_t ProcessSystem::build(const Proc& p, uint32_t env) {
     }
     case PK::RepExtChoice:
     case PK::RepIntChoice:
-    case PK::RepInterleave: {
+    case PK::RepInterleave:
+    case PK::RepSeq:
+    case PK::RepParallel: {
       Value s = evaluateOrThrow(p.expr(0), env);
       if (!s.isSet() && !s.isSeq()) {
         error(p.expr(0).range, "a replicated operator ranges over a set, but this is " + toString(s));
         throw BuildError{};
       }
+      if (p.kind == PK::RepSeq && !s.isSeq()) {
+        error(p.expr(0).range, "a replicated ';' ranges over a sequence, but this is " + toString(s));
+        throw BuildError{};
+      }
+      std::vector<check::EventId> sync;
+      if (p.kind == PK::RepParallel) sync = sets_[eventSet(p.expr(1), env)];
+      if (t && p.kind != PK::RepSeq) sync.push_back(*tock_);
+      const uint32_t syncSet = set(std::move(sync));
       std::vector<uint32_t> parts;
       for (const Value& x : s.items) {
         std::map<std::string, Value, std::less<>> b;
@@ -324,7 +334,7 @@ uint32_t ProcessSystem::build(const Proc& p, uint32_t env) {
       }
       if (parts.empty()) {
         if (p.kind == PK::RepExtChoice) return stop(t);
-        if (p.kind == PK::RepInterleave) return leaf(K::Skip, t);
+        if (p.kind != PK::RepIntChoice) return leaf(K::Skip, t);
         error(p.expr(0).range, "a replicated internal choice over the empty set");
         throw BuildError{};
       }
@@ -332,7 +342,8 @@ uint32_t ProcessSystem::build(const Proc& p, uint32_t env) {
       for (size_t i = parts.size() - 1; i-- > 0;) {
         if (p.kind == PK::RepExtChoice) acc = binaryNode(K::Ext, t, parts[i], acc);
         else if (p.kind == PK::RepIntChoice) acc = binaryNode(K::Int, false, parts[i], acc);
-        else acc = intern(Node{K::Par, t, parts[i], acc, set(t ? std::vector<check::EventId>{*tock_} : std::vector<check::EventId>{})});
+        else if (p.kind == PK::RepSeq) acc = binaryNode(K::Seq, false, parts[i], acc);
+        else acc = intern(Node{K::Par, t, parts[i], acc, syncSet});
       }
       return acc;
     }

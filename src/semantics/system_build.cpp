@@ -81,6 +81,7 @@ class Builder {
     }
     if (!ok_) return nullptr;
     collectShared();
+    aliasRequiredConstants();
     if (timed_) s_->tockChannel = addChannel("tock", false, {});
     if (!finishAlphabet()) return nullptr;
     return std::move(s_);
@@ -357,6 +358,31 @@ class Builder {
     for (std::size_t k = 0; k < boundaries.size(); ++k) bindBoundary(boundaries[k], prefix_, &toPlatform[k]);
     for (std::size_t i = 0; i < s_->instances.size(); ++i) bindCalls(static_cast<int>(i));
     s_->terminateChannel = kNone;  // hidden at module level (semantics.md §8)
+  }
+
+  // A constant an operation requires through an interface is the constant of that name that
+  // another machine or operation of the system declares (clocks-ops1: opB requires `x1`,
+  // which its caller opA declares).
+  void aliasRequiredConstants() {
+    std::map<std::string, const Decl*> declared;
+    for (const auto& def : s_->defs)
+      for (const auto& item : def->decl->items)
+        if (const auto* vl = as<VarList>(item.get()); vl && vl->isConst)
+          for (const auto& v : vl->vars) declared.emplace(v->name.text, v.get());
+    for (const auto& def : s_->defs) {
+      if (!def->isOperation) continue;
+      for (const auto& item : def->decl->items) {
+        const auto* ir = as<InterfaceRef>(item.get());
+        if (!ir || ir->mode != InterfaceMode::Requires) continue;
+        const auto* iface = as<ContainerDecl>(dereference(model_, model_.target(ir->target)));
+        if (!iface) continue;
+        for (const auto& m : iface->items)
+          if (const auto* vl = as<VarList>(m.get()); vl && vl->isConst)
+            for (const auto& v : vl->vars)
+              if (auto it = declared.find(v->name.text); it != declared.end() && !s_->constantAliases.count(v.get()))
+                s_->constantAliases[v.get()] = it->second;
+      }
+    }
   }
 
   // --- shared variables and the alphabet -----------------------------------------------------

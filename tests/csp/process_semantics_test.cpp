@@ -1,4 +1,5 @@
 // The operational semantics of every operator, against hand-derived trace sets.
+#include "check/explicit_lts.h"
 #include "csp/process_fixture.h"
 
 namespace rc::csp::test {
@@ -142,6 +143,32 @@ TEST(CspProcessSemantics, UnguardedRecursionIsAnError) {
   ASSERT_TRUE(sys);
   traces(*sys, 2);
   EXPECT_GT(sys->errors(), 0u);
+}
+
+}  // namespace
+}  // namespace rc::csp::test
+
+namespace rc::csp::test {
+namespace {
+
+TEST(CspProcessSemantics, ReplicatedSequenceAndSharing) {
+  EXPECT_EQ(tracesOf("P = ; x:<2, 0> @ n.x -> SKIP\n", "P", 3), "<> | n.2 | n.2,n.0 | n.2,n.0,✓");
+  EXPECT_EQ(tracesOf("P = [| {a} |] x:{0, 1} @ a -> n.x -> SKIP\n", "P", 4),
+            "<> | a | a,n.0 | a,n.0,n.1 | a,n.0,n.1,✓ | a,n.1 | a,n.1,n.0 | a,n.1,n.0,✓");
+  EXPECT_EQ(tracesOf("S(s) = if null(s) then SKIP else n.head(s) -> S(tail(s))\nP = S(<1, 2>)\n", "P", 3),
+            "<> | n.1 | n.1,n.2 | n.1,n.2,✓");
+}
+
+TEST(CspProcessSemantics, WorksWithTheCheckerAndDescribesStates) {
+  ProcessFixture f(std::string(kChannels) + "P = a -> (b -> P [] c -> STOP)\n");
+  auto sys = f.compile("P");
+  ASSERT_TRUE(sys);
+  auto ex = check::explicate(*sys);
+  EXPECT_EQ(ex.result.verdict, check::Verdict::Holds);
+  EXPECT_EQ(ex.lts.stateCount(), 4u);  // P, the choice, STOP, and P again as the prefix's node
+  std::string s;
+  sys->initialState(s);
+  EXPECT_EQ(sys->describeState(s), "P");
 }
 
 }  // namespace
