@@ -223,6 +223,11 @@ void MachineStepper::becomeStable(Frame& f) {
       if (depth >= f.enterDepth) f.during[depth] = Thread{def.nodes[n].during, 0};
     }
   }
+  // Every state entered by this transition counts `sinceEntry` from now: a composite state is
+  // entered only once its inner state is (semantics.md §4.2; clocks5 expects 4 tocks).
+  if (!f.entryClocks.empty())
+    for (int n = f.leaf; n != kNone; n = def.nodes[n].parent)
+      if (def.nodes[n].depth >= f.enterDepth) f.entryClocks[def.nodes[n].depth] = 0;
   f.enterDepth = 0;
 }
 
@@ -264,7 +269,6 @@ void MachineStepper::blockEnd(Config& c, int instance) {
   switch (f.mode) {
     case Mode::Entering: {
       const Node& n = def.nodes[f.leaf];
-      if (!f.entryClocks.empty()) f.entryClocks[n.depth] = 0;
       if (!n.children.empty()) {
         f.leaf = n.initial;
         f.mode = Mode::AtPseudo;
