@@ -139,7 +139,7 @@ TEST(CspProcessCorpus, EveryBlockProcessParsesAndModelFreeOnesCompile) {
   std::cout << "With a stand-in model (every qualified name a channel with in/out fields):\n" << withModel << withModelOk
             << " compile, " << withModelNot << " do not\n";
   EXPECT_EQ(parseErrors, 0u);
-  EXPECT_GT(withModelOk, 50u);
+  EXPECT_GE(withModelOk, 100u);  // 103 of 109 when written
   EXPECT_GT(compiled, 0u);
 }
 

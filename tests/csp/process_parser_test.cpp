@@ -32,6 +32,12 @@ TEST(CspProcessParser, ErrorsNamePositions) {
   EXPECT_EQ(firstError("", "channel a\nP = a -> STOP [| {a} STOP\n").substr(0, 5), "2:22 ");
 }
 
+TEST(CspProcessParser, UnsupportedOperatorsAreNamed) {
+  EXPECT_EQ(firstError("", "channel a\nP = a -> STOP [+ {a} +] STOP\n"), "2:15 CSPPROC '[+ ... +]' is not supported");
+  EXPECT_EQ(firstError("", "channel a\nP = a -> STOP /+ {a} +\\ STOP\n"), "2:15 CSPPROC '/+' is not supported");
+  EXPECT_EQ(firstError("", "channel a\nP = || x:{0} @ [{a}] a -> STOP\n"), "2:5 CSPPROC the replicated form of '||' is not supported");
+}
+
 TEST(CspProcessParser, OffsetsMapIntoTheEnclosingFile) {
   std::string prefix = "csp Spec csp-begin\n-- a comment\n";
   EXPECT_EQ(firstError(prefix, "channel a\nP = a -> \n"), "4:9 CSPPROC expected a process, found the end of the process");

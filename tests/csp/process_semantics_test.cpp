@@ -165,7 +165,7 @@ TEST(CspProcessSemantics, WorksWithTheCheckerAndDescribesStates) {
   ASSERT_TRUE(sys);
   auto ex = check::explicate(*sys);
   EXPECT_EQ(ex.result.verdict, check::Verdict::Holds);
-  EXPECT_EQ(ex.lts.stateCount(), 4u);  // P, the choice, STOP, and P again as the prefix's node
+  EXPECT_EQ(ex.lts.stateCount(), 3u);  // P (also after b: the call is one node), the choice, STOP
   std::string s;
   sys->initialState(s);
   EXPECT_EQ(sys->describeState(s), "P");
