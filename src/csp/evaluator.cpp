@@ -95,7 +95,14 @@ struct Evaluator::Impl {
   // ---- names --------------------------------------------------------------------------------
   bool isConstructor(std::string_view name) const {
     auto it = globals.find(name);
-    return it != globals.end() && (it->second.kind == Global::Kind::Constructor || it->second.kind == Global::Kind::Channel);
+    if (it == globals.end()) return false;
+    if (it->second.kind == Global::Kind::Constructor || it->second.kind == Global::Kind::Channel) return true;
+    // A name defined from outside as an atom standing for itself (an enumeration literal of
+    // the model, `define("P_E_L", name "P_E_L")`) is a constructor too: in a pattern it is
+    // matched, not bound (clocks-ops2's `IType2nat(IType_L2) = 1`).
+    const auto& g = it->second;
+    return g.kind == Global::Kind::Constant && !g.decl && g.cache && g.cache->kind == Value::Kind::Name &&
+           g.cache->text == name;
   }
 
   Value function(std::string name, std::vector<const Decl*> clauses, Env env) {

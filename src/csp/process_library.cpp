@@ -138,10 +138,10 @@ void ProcessLibrary::loadDecl(const Decl& d, bool timed, bool predefined, std::m
 
 bool ProcessLibrary::definesProcess(std::string_view name) const { return globals_.count(name) > 0; }
 
-std::vector<std::string> ProcessLibrary::processNames() const {
+std::vector<std::string> ProcessLibrary::processNames() {
   std::vector<std::string> out;
   for (const auto& [name, g] : globals_)
-    if (!g.predefined && !g.clauses.empty()) out.push_back(name);
+    if (!g.predefined && (!g.clauses.empty() || isProcessName(name))) out.push_back(name);
   return out;
 }
 
@@ -179,9 +179,13 @@ bool ProcessLibrary::isProcessExpr(const Expr& e, int depth) {
       const Expr& head = e.kind == Expr::Kind::Name ? e : *e.kids[0];
       if (head.kind != Expr::Kind::Name) return false;
       if (isProcessName(head.name, depth)) return true;
-      // A qualified name defined nowhere is taken for a model element, so that using it
-      // reports "'N::O__' is not a process" rather than a failure of the name that uses it.
-      return head.name.find("::") != std::string::npos && !eval_.defines(head.name) && !globals_.count(head.name);
+      // Without a model, a qualified name defined nowhere (other than an alphabet) is taken
+      // for a model element, so that using it reports "'N::O__' is not a process" rather than
+      // a failure of the name that uses it. With a model, the resolver has answered above.
+      const std::string& n = head.name;
+      constexpr std::string_view kAlphabet = "sem__events";
+      bool alphabet = n.size() >= kAlphabet.size() && n.compare(n.size() - kAlphabet.size(), kAlphabet.size(), kAlphabet) == 0;
+      return !resolver_ && !alphabet && n.find("::") != std::string::npos && !eval_.defines(n) && !globals_.count(n);
     }
     case Expr::Kind::If: return isProcessExpr(*e.kids[1], depth) || isProcessExpr(*e.kids[2], depth);
     default: return false;

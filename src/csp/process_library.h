@@ -44,8 +44,9 @@ class ProcessLibrary {
   bool load(const Script& script);
 
   bool definesProcess(std::string_view name) const;
-  // Names of the processes the loaded scripts define (not the predefined toolkit), sorted.
-  std::vector<std::string> processNames() const;
+  // Names of the processes the loaded scripts define (not the predefined toolkit), sorted;
+  // with expression definitions that name processes (`S = M::O__(0)`).
+  std::vector<std::string> processNames();
 
   // Compiles `name(args)`. Null after a diagnostic at `use`. The library must outlive it.
   std::unique_ptr<ProcessSystem> compile(std::string_view name, std::vector<Value> args = {}, SourceRange use = {});

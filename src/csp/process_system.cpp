@@ -234,14 +234,6 @@ bool ProcessSystem::match(const Expr& p, const Value& v, std::map<std::string, V
 
 // ---- building terms -----------------------------------------------------------------------------
 
-uint32_t ProcessSystem::buildGuarded(const Proc& p, uint32_t env) {
-  try {
-    return build(p, env);
-  } catch (const BuildError&) {
-    return stop(false);
-  }
-}
-
 uint32_t ProcessSystem::build(const Proc& p, uint32_t env) {
   using PK = Proc::Kind;
   const bool t = p.timed;

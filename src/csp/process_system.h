@@ -112,7 +112,6 @@ class ProcessSystem final : public check::TransitionSystem {
 
   // Building terms
   uint32_t build(const Proc& p, uint32_t env);
-  uint32_t buildGuarded(const Proc& p, uint32_t env);
   uint32_t buildCall(const Proc& p, uint32_t env);
   uint32_t eventSet(const Expr& e, uint32_t env);
   uint32_t renaming(const Proc& p, uint32_t env);

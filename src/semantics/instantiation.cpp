@@ -127,6 +127,8 @@ struct Instantiation::Impl {
   std::vector<const ast::VarDecl*> constants;  // in model order
   std::map<const ast::Decl*, Value> overrides;  // levels 2–5
   std::map<const ast::Decl*, Value> parameters;  // `with parameter p of Op set to v`
+  // `with constant c of Ctrl::ref set to v`: the constant of one machine instance only.
+  std::map<std::pair<const ast::Decl*, const ast::Decl*>, Value> instanceConstants;
   mutable std::map<const ast::Decl*, Value> values;
   mutable std::set<const ast::Decl*> evaluating;
   std::map<const ast::Decl*, std::string> origin;
@@ -420,6 +422,13 @@ std::optional<Value> Instantiation::parameter(const ast::Decl* paramDecl) const 
   auto it = impl_->parameters.find(paramDecl);
   if (it == impl_->parameters.end()) return std::nullopt;
   return it->second;
+}
+
+Value Instantiation::constant(const ast::Decl* constDecl, const ast::Decl* instance) const {
+  if (instance)
+    if (auto it = impl_->instanceConstants.find({instance, constDecl}); it != impl_->instanceConstants.end())
+      return it->second;
+  return constant(constDecl);
 }
 
 Value Instantiation::constant(const ast::Decl* constDecl) const {
@@ -790,6 +799,12 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
       if (!inst->domain().contains(t, val))
         diags.warning("INST10", wp.range, "with constant " + wp.name.text + ": the value " + toSourceString(val) +
                                               " lies outside the finite type " + sema::typeToString(t));
+      // A clause naming the constant through a machine reference (`c of C::stm_ref0`) sets it
+      // for that instance only (test12 references one machine twice with different values).
+      if (const ast::Decl* owner = model.target(wp.owner); owner && owner->kind == ast::ItemKind::Reference) {
+        impl.instanceConstants[{owner, matches[0]}] = val;
+        continue;
+      }
       impl.overrides[matches[0]] = val;
       impl.origin[matches[0]] = "with clause at " + impl.where(wp.range);
     }

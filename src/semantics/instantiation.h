@@ -50,6 +50,9 @@ class Instantiation {
   // The value of a constant (a VarDecl with isConst), after every source. Also accepts a
   // constant that `instantiate` did not see (returns its initialiser's value or default).
   Value constant(const ast::Decl* constDecl) const;
+  // The same for one machine instance, named by its reference (`sref stm_ref0 = Stm`): a
+  // `with constant c of C::stm_ref0` clause applies to that instance only.
+  Value constant(const ast::Decl* constDecl, const ast::Decl* instance) const;
 
   // The value a `with parameter p of Op set to v` clause gives a parameter of the operation
   // being checked; none when the assertion gives none (the type's default is used).

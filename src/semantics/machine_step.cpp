@@ -61,7 +61,11 @@ class MachineStepper::Env final : public Environment {
     }
     if (const auto* v = as<VarDecl>(decl); v && v->isConst) {
       auto alias = s_.setup_.constantAliases.find(decl);
-      out = s_.setup_.instantiation->constant(alias == s_.setup_.constantAliases.end() ? decl : alias->second);
+      const ast::Decl* reference = static_cast<std::size_t>(instance_) < s_.setup_.instanceReferences.size()
+                                       ? s_.setup_.instanceReferences[instance_]
+                                       : nullptr;
+      out = s_.setup_.instantiation->constant(alias == s_.setup_.constantAliases.end() ? decl : alias->second,
+                                              reference);
       return true;
     }
     return false;

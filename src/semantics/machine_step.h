@@ -39,6 +39,8 @@ struct StepperSetup {
   // A constant a machine requires through an interface, given its value by a constant of the
   // same name declared in its controller: interface constant → controller constant.
   std::map<const ast::Decl*, const ast::Decl*> constantAliases;
+  // Per instance: the reference (`sref`) it was created from, or null.
+  std::vector<const ast::Decl*> instanceReferences;
 };
 
 class MachineStepper {

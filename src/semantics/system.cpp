@@ -106,6 +106,7 @@ class System final : public RoboChartSystem {
     setup.sharedSlots = s_->sharedSlots;
     setup.observedClock = options_.observedClock;
     setup.constantAliases = s_->constantAliases;
+    for (const auto& in : s_->instances) setup.instanceReferences.push_back(in.reference);
     return setup;
   }
 

@@ -61,6 +61,7 @@ class Builder {
       return nullptr;
     }
     prefix_ = element.kind == ItemKind::Reference ? referenceName(element) : roboToolName(model_, *target);
+    if (element.kind == ItemKind::Reference) referenceElement_ = &element;
     s_->elementName = prefix_;
     switch (target->kind) {
       case ItemKind::StateMachine:
@@ -183,6 +184,7 @@ class Builder {
     int def = compileDef(machine, prefix_, defined);
     if (!ok_) return;
     int inst = addInstance(prefix_, def);
+    if (referenceElement_) s_->instances[inst].reference = referenceElement_;
     for (int d : reachableDefs(def))
       for (const auto& e : s_->defs[d]->events) {
         auto& list = s_->instances[inst].events[e.name];
@@ -215,6 +217,7 @@ class Builder {
       int def = compileDef(*static_cast<const ContainerDecl*>(machine), instName, defined);
       if (!ok_) return boundary;
       endpoints[decl] = addInstance(instName, def);
+      if (decl->kind == ItemKind::Reference) s_->instances[endpoints[decl]].reference = decl;
       if (machine != decl) endpoints[machine] = endpoints[decl];
     }
     for (const auto& item : ctrl.items) {
@@ -449,6 +452,7 @@ class Builder {
   std::map<const Decl*, int> opDefs_;
   std::vector<std::unique_ptr<std::vector<const Decl*>>> keepAlive_;
   std::string prefix_;
+  const Decl* referenceElement_ = nullptr;
   bool ok_ = true;
 };
 

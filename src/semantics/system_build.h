@@ -35,6 +35,7 @@ struct Binding {
 struct Instance {
   std::string name;          // `pkg::Ctrl::stm` for configurations
   int def = 0;
+  const ast::Decl* reference = nullptr;  // the `sref` it was created from, if any
   // By event name (operation frames use their caller's events of the same name). A missing
   // or empty entry means hidden.
   std::map<std::string, std::vector<Binding>> events;
