@@ -801,7 +801,8 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
                                               " lies outside the finite type " + sema::typeToString(t));
       // A clause naming the constant through a machine reference (`c of C::stm_ref0`) sets it
       // for that instance only (test12 references one machine twice with different values).
-      if (const ast::Decl* owner = model.target(wp.owner); owner && owner->kind == ast::ItemKind::Reference) {
+      const auto* owner = ast::as<ast::ReferenceDecl>(model.target(wp.owner));
+      if (owner && owner->refKind == ast::RefKind::Sref) {
         impl.instanceConstants[{owner, matches[0]}] = val;
         continue;
       }
