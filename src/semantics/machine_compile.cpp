@@ -84,6 +84,8 @@ class Compiler {
     for (const auto* c : m.clocks) {
       def_->clockIndex[c] = static_cast<int>(def_->clocks.size());
       def_->clocks.push_back(c);
+      def_->clockRequired.push_back(std::find(m.requiredClocks.begin(), m.requiredClocks.end(), c) !=
+                                    m.requiredClocks.end());
     }
     if (const auto* op = as<OperationDecl>(&element_))
       for (const auto& p : op->params) {

@@ -109,6 +109,8 @@ struct MachineDef {
   std::map<const ast::Decl*, int> paramIndex;
   std::vector<const ast::ClockDecl*> clocks;
   std::map<const ast::Decl*, int> clockIndex;
+  // Per clock: required through an interface — in an operation it is the caller's clock.
+  std::vector<bool> clockRequired;
   std::map<const ast::Decl*, int> nodeIndex;
   std::vector<CallEvent> calls;                      // undefined operations it calls
   std::map<const ast::Decl*, int> callIndex;

@@ -27,6 +27,27 @@ int callerVariable(const MachineDef& caller, const MachineDef& operation, const 
   return kNone;
 }
 
+// The frame and slot that hold clock `slot` of frame `k`: an operation's required clock is the
+// caller's clock of the same declaration or name (clocks4-required: `test` requires the
+// machine's clock C through an interface).
+std::pair<std::size_t, int> clockOwner(const std::vector<Frame>& stack, std::size_t k, int slot,
+                                       const std::vector<std::unique_ptr<MachineDef>>& defs) {
+  while (k > 0) {
+    const MachineDef& def = *defs[stack[k].def];
+    if (slot < 0 || static_cast<std::size_t>(slot) >= def.clockRequired.size() || !def.clockRequired[slot]) break;
+    const ast::Decl* clock = def.clocks[slot];
+    const MachineDef& below = *defs[stack[k - 1].def];
+    int found = kNone;
+    if (auto it = below.clockIndex.find(clock); it != below.clockIndex.end()) found = it->second;
+    for (std::size_t i = 0; found == kNone && i < below.clocks.size(); ++i)
+      if (below.clocks[i]->name.text == clock->name.text) found = static_cast<int>(i);
+    if (found == kNone) break;
+    --k;
+    slot = found;
+  }
+  return {k, slot};
+}
+
 }  // namespace
 
 class MachineStepper::Env final : public Environment {
@@ -76,7 +97,10 @@ class MachineStepper::Env final : public Environment {
     if (clock == s_.setup_.observedClock && !c_.clockResetSeen) s_.readBeforeReset_ = true;
     if (!s_.setup_.timed) return 0;
     auto it = def.clockIndex.find(clock);
-    return it == def.clockIndex.end() ? 0 : f.clocks[it->second];
+    if (it == def.clockIndex.end()) return 0;
+    auto& stack = c_.instances[instance_];
+    auto [k, slot] = clockOwner(stack, stack.size() - 1, it->second, *s_.setup_.defs);
+    return stack[k].clocks[slot];
   }
   std::int64_t sinceEntry(const Decl* state) override {
     if (!s_.setup_.timed) return 0;
@@ -407,7 +431,11 @@ bool MachineStepper::execSilent(Config& c, int instance, Thread& thread, const I
       return true;
     case OpCode::Reset: {
       Frame& f = top(c, instance);
-      if (in.slot < static_cast<int>(f.clocks.size())) f.clocks[in.slot] = 0;
+      if (in.slot < static_cast<int>(f.clocks.size())) {
+        auto& stack = c.instances[instance];
+        auto [k, slot] = clockOwner(stack, stack.size() - 1, in.slot, *setup_.defs);
+        stack[k].clocks[slot] = 0;
+      }
       if (setup_.observedClock && defOf(f).clocks[in.slot] == setup_.observedClock) c.clockResetSeen = true;
       ++thread.pc;
       return true;
@@ -542,7 +570,11 @@ void MachineStepper::fire(Config& c, int instance, int transition) {
   const MachineDef& def = defOf(f);
   const Transition& t = def.transitions[transition];
   for (int k : t.resets) {
-    if (k < static_cast<int>(f.clocks.size())) f.clocks[k] = 0;
+    if (k < static_cast<int>(f.clocks.size())) {
+      auto& stack = c.instances[instance];
+      auto [frame, slot] = clockOwner(stack, stack.size() - 1, k, *setup_.defs);
+      stack[frame].clocks[slot] = 0;
+    }
     if (setup_.observedClock && def.clocks[k] == setup_.observedClock) c.clockResetSeen = true;
   }
   const int sourceDepth = def.nodes[t.source].depth;

@@ -32,6 +32,7 @@ void addItems(const sema::Model& model, const ContainerDecl& c, InterfaceMode mo
       addUnique(m.events, e);
     } else if (const auto* k = as<ClockDecl>(item.get())) {
       addUnique(m.clocks, k);
+      if (!direct && mode == InterfaceMode::Requires) addUnique(m.requiredClocks, k);
     } else if (const auto* o = as<OpSigDecl>(item.get())) {
       if (!direct && mode == InterfaceMode::Requires) addUnique<Decl>(m.requiredOps, o);
     } else if (const auto* op = as<OperationDecl>(item.get())) {

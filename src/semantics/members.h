@@ -13,6 +13,7 @@ struct Members {
   std::vector<const ast::VarDecl*> requiredVars;  // in a required interface (shared)
   std::vector<const ast::EventDecl*> events;
   std::vector<const ast::ClockDecl*> clocks;
+  std::vector<const ast::ClockDecl*> requiredClocks;  // the subset from required interfaces
   std::vector<const ast::Decl*> requiredOps;      // OpSigDecls of required interfaces
   std::vector<const ast::Decl*> definedOps;       // OperationDecls: `operation` or `opref` here
 };

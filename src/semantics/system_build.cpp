@@ -83,6 +83,10 @@ class Builder {
     if (!ok_) return nullptr;
     collectShared();
     aliasRequiredConstants();
+    // Operations read their caller's clocks: one saturation bound for the whole system.
+    std::int64_t cap = 1;
+    for (const auto& def : s_->defs) cap = std::max(cap, def->clockCap);
+    for (auto& def : s_->defs) def->clockCap = cap;
     if (timed_) s_->tockChannel = addChannel("tock", false, {});
     if (!finishAlphabet()) return nullptr;
     return std::move(s_);
