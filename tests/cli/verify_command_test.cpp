@@ -76,11 +76,11 @@ assertion T2: p::Loop is timelock-free.
 untimed assertion T3: p::Loop is timelock-free.
 assertion X1: p::Loop refines p::Ends.
 csp spec csp-begin
-P = STOP
-assert P :[deadlock free]
-assert P [T= P
+spec = STOP
+assert spec :[deadlock free]
+assert spec [T= spec
 csp-end
-assertion X2: spec is deadlock-free.
+untimed assertion X2: spec is not deadlock-free.
 )";
 
 // --- usage and model errors (no engine needed) ---------------------------------------------
@@ -156,20 +156,29 @@ TEST(VerifyCommand, JsonHasEveryFieldOfDecisions6) {
   const int total = j["summary"]["holds"].get<int>() + j["summary"]["fails"].get<int>() +
                     j["summary"]["unsupported"].get<int>() + j["summary"]["error"].get<int>();
   EXPECT_EQ(total, static_cast<int>(expected.size()));
-  EXPECT_EQ(status, 1) << "refinement is unsupported, so not every assertion holds";
+  EXPECT_EQ(status, 1) << "some assertions fail or are unsupported";
   EXPECT_EQ((*findAssertion(j, "L1"))["line"], 2);
   EXPECT_EQ((*findAssertion(j, "L1"))["file"], (p.dir / "m.assertions").string());
 }
 
-TEST(VerifyCommand, RefinementAndCspProcessesAreUnsupported) {
+TEST(VerifyCommand, RefinementAndCspProcessesAreChecked) {
   TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
   auto j = verifyJson(p.path());
-  for (const char* name : {"X1", "spec#1", "spec#2", "X2"}) {
+  // The assert lines of csp blocks are still unsupported.
+  for (const char* name : {"spec#1", "spec#2"}) {
     const auto* a = findAssertion(j, name);
     ASSERT_NE(a, nullptr) << name;
     EXPECT_EQ((*a)["verdict"], "unsupported") << name;
     EXPECT_NE((*a)["message"].get<std::string>().find("part 2"), std::string::npos) << (*a)["message"];
   }
+  // Loop never terminates, Ends does: Loop does not refine Ends (it keeps offering e).
+  const auto* x1 = findAssertion(j, "X1");
+  ASSERT_NE(x1, nullptr);
+  EXPECT_EQ((*x1)["verdict"], "fails") << x1->dump(2);
+  // A csp-block process as the subject of a unary assertion: STOP deadlocks.
+  const auto* x2 = findAssertion(j, "X2");
+  ASSERT_NE(x2, nullptr);
+  EXPECT_EQ((*x2)["verdict"], "holds") << x2->dump(2);
 }
 
 TEST(VerifyCommand, SemanticsFollowTheTimingPrefix) {
@@ -212,10 +221,10 @@ TEST(VerifyCommand, TextReportHasOneAlignedLinePerAssertionAndASummary) {
   auto r = runStdout("verify " + p.path());
   EXPECT_EQ(r.status, 1) << r.output;
   // Names padded to the longest ("spec#1"), then the verdict, then (N states, S s).
-  EXPECT_NE(r.output.find("X1      unsupported  (0 states, "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("X1      fails        ("), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("spec#2  unsupported  ("), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("verify: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("4 unsupported"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 unsupported"), std::string::npos) << r.output;
 }
 
 // --- verdicts (need the semantics engine) ---------------------------------------------------

@@ -38,6 +38,15 @@ TEST(CspProcessParser, UnsupportedOperatorsAreNamed) {
   EXPECT_EQ(firstError("", "channel a\nP = || x:{0} @ [{a}] a -> STOP\n"), "2:5 CSPPROC the replicated form of '||' is not supported");
 }
 
+TEST(CspProcessParser, EvaluationErrorsNamePositions) {
+  ProcessFixture f("channel a\nP = 1 & a -> STOP\nQ = a!1 -> STOP\n");
+  EXPECT_FALSE(f.lib->compile("P"));
+  EXPECT_NE(f.messages().find("2:5 a guard must be a boolean, but it is 1"), std::string::npos) << f.messages();
+  auto q = f.lib->compile("Q");  // a has no fields: a!1 names no event of the channel
+  ASSERT_TRUE(q);
+  EXPECT_EQ(traces(*q, 1), "<>");
+}
+
 TEST(CspProcessParser, OffsetsMapIntoTheEnclosingFile) {
   std::string prefix = "csp Spec csp-begin\n-- a comment\n";
   EXPECT_EQ(firstError(prefix, "channel a\nP = a -> \n"), "4:9 CSPPROC expected a process, found the end of the process");

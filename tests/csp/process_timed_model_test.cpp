@@ -111,6 +111,16 @@ TEST(CspProcessModel, EmbeddedElementHiddenAndComposed) {
   EXPECT_EQ(reachable(*both).size(), 3u);  // Both, then the two states of the machine
 }
 
+TEST(CspProcessModel, LetValuesAsModelArguments) {
+  // As the AlphaAlgorithm assertions write it: constants bound by `let`, the element hidden.
+  FakeModel model;
+  ProcessFixture f(
+      "Impl = let\n  id__ = 0\n  k = id__ + 1\nwithin\n  M::O__(k)\n  \\diff(Events, {|M::e.in|})\n", &model);
+  ASSERT_FALSE(f.diags.hasErrors()) << f.messages();
+  EXPECT_EQ(f.traces("Impl", 2), "<> | M::e.in | M::e.in,M::e.in");
+  EXPECT_EQ(model.built, 1);
+}
+
 TEST(CspProcessModel, RenamingAModelElement) {
   FakeModel model;
   ProcessFixture f("channel x : {in, out}\nR = M::O__(1)[[ M::e <- x ]]\n", &model);
