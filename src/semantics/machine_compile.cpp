@@ -52,6 +52,17 @@ class Compiler {
       error(element_.name.range, "'" + element_.name.text + "' has no initial junction");
     }
     collectTransitionsAndActions(element_);
+    // RoboTool declares a call channel for every required operation nobody defines, called or
+    // not; csp blocks may name it (DuringAndDeadline renames `…::op1Call`).
+    for (const ast::Decl* sig : requiredOps_) {
+      if (def_->callIndex.count(sig) || ctx_.definedOperation(sig) != kNone) continue;
+      CallEvent ce;
+      ce.name = sig->name.text + "Call";
+      ce.signature = sig;
+      if (const auto* os = as<OpSigDecl>(sig))
+        for (const auto& p : os->params) ce.params.push_back(ctx_.model.typeOf(*p));
+      def_->uncalledRequired.push_back(std::move(ce));
+    }
     for (const auto& n : def_->nodes) def_->maxDepth = std::max(def_->maxDepth, n.depth + 1);
     if (!clockCapSet_) def_->clockCap = 1;  // clocks never read: their value does not matter
     if (!ok_) return nullptr;
@@ -72,6 +83,7 @@ class Compiler {
       def_->variableTypes.push_back(ctx_.model.typeOf(*v));
     }
     def_->sharedVariables = m.requiredVars;
+    requiredOps_ = m.requiredOps;
     for (const auto* e : m.events) {
       MachineEvent me;
       me.decl = e;
@@ -403,6 +415,7 @@ class Compiler {
   std::unique_ptr<MachineDef> def_;
   bool ok_ = true;
   bool clockCapSet_ = false;
+  std::vector<const Decl*> requiredOps_;
 };
 
 }  // namespace

@@ -113,6 +113,7 @@ struct MachineDef {
   std::vector<bool> clockRequired;
   std::map<const ast::Decl*, int> nodeIndex;
   std::vector<CallEvent> calls;                      // undefined operations it calls
+  std::vector<CallEvent> uncalledRequired;           // undefined required operations it never calls
   std::map<const ast::Decl*, int> callIndex;
   int maxDepth = 1;            // number of node levels
   int deadlineSlots = 0;       // statement-deadline nesting

@@ -172,6 +172,8 @@ class Builder {
     for (int d : reachableDefs(s_->instances[instance].def))
       for (const auto& call : s_->defs[d]->calls)
         s_->instances[instance].calls[call.name] = addChannel(prefix_ + "::" + call.name, false, call.params);
+    for (const auto& call : s_->defs[s_->instances[instance].def]->uncalledRequired)
+      addChannel(prefix_ + "::" + call.name, false, call.params);
   }
 
   // A machine named through its controller (`C::stm_ref`, or a machine declared inside C) runs
