@@ -300,4 +300,73 @@ TEST(VerifyCommand, MaxStatesStopsWithError) {
   EXPECT_NE(a["message"].get<std::string>().find("--max-states"), std::string::npos) << a["message"];
 }
 
+// --- refinement against csp blocks, derived by hand (no corpus needed) -------------------
+
+const char* kRefModel = R"(package p
+stm S {
+  event a
+  event c
+  initial i
+  state s0 {}
+  final f
+  transition t0 { from i to s0 }
+  transition t1 { from s0 to f trigger a action c }
+}
+)";
+
+// Untimed: exactly a, c, terminate, ✓. Timed: the same, with time passing at every wait
+// (the trigger, the output and `terminate` are not urgent) and ✓ at once (timed_priority).
+const char* kRefAssertions = R"(import p::*
+untimed csp Spec csp-begin
+Spec = p::S::a.in -> p::S::c.out -> p::S::terminate -> SKIP
+csp-end
+timed csp TSpec csp-begin
+Timed(OneStep) {
+  TSpec = timed_priority(p::S::a.in -> p::S::c.out -> p::S::terminate -> SKIP)
+}
+csp-end
+untimed csp Loose csp-begin
+Loose = p::S::a.in -> (p::S::c.out -> p::S::terminate -> SKIP |~| STOP)
+csp-end
+untimed csp Wrong csp-begin
+Wrong = p::S::a.in -> p::S::terminate -> SKIP
+csp-end
+untimed assertion U1 : S equals Spec
+timed assertion T1 : S equals TSpec in the tick-tock model
+untimed assertion U2 : S refines Loose
+untimed assertion U3 : Loose does not refine S
+untimed assertion U4 : S refines Loose in the traces model
+untimed assertion U5 : S does not refine Wrong in the traces model
+untimed assertion U6 : Spec is not deadlock-free
+)";
+
+TEST(VerifyRefinement, VerdictsDerivedByHand) {
+  TempProject p(Files{{"m.rct", kRefModel}, {"m.assertions", kRefAssertions}});
+  auto j = verifyJson(p.path());
+  for (const char* name : {"U1", "T1", "U2", "U3", "U4", "U5", "U6"}) {
+    const auto* a = findAssertion(j, name);
+    ASSERT_NE(a, nullptr) << name;
+    EXPECT_EQ((*a)["verdict"], "holds") << name << ": " << a->dump(2);
+  }
+}
+
+TEST(VerifyRefinement, CounterExampleNamesTheClause) {
+  // Wrong skips `c`: S does not refine it, and the counter-example is the shortest one.
+  const char* bad = R"(import p::*
+untimed csp Wrong csp-begin
+Wrong = p::S::a.in -> p::S::terminate -> SKIP
+csp-end
+untimed assertion B : S refines Wrong in the traces model
+)";
+  TempProject p(Files{{"m.rct", kRefModel}, {"m.assertions", bad}});
+  auto j = verifyJson(p.path());
+  ASSERT_NE(findAssertion(j, "B"), nullptr);
+  const auto& b = *findAssertion(j, "B");
+  ASSERT_EQ(b["verdict"], "fails") << b.dump(2);
+  const auto& ce = b["counterexample"];
+  ASSERT_TRUE(ce.is_object()) << b.dump(2);
+  EXPECT_EQ(ce["trace"], (nlohmann::json::array({"p::S::a.in", "p::S::c.out"})));
+  EXPECT_NE(ce["failure"].get<std::string>().find("does not allow"), std::string::npos) << ce["failure"];
+}
+
 }  // namespace
