@@ -187,12 +187,10 @@ std::string toEventString(const Value& v, const sema::Model& model) {
     case ValueKind::Real: return realText(v.r);
     case ValueKind::Bool: return v.i ? "true" : "false";
     case ValueKind::Enum: return enumLiteralEventName(v.decl, v.i, model);
-    case ValueKind::Given: {
-      // RoboTool gives a given type no values; we name them `Pkg_T_0`, `Pkg_T_1`, ….
-      auto it = model.qualifiedName.find(v.decl);
-      std::string name = it != model.qualifiedName.end() ? it->second : (v.decl ? v.decl->name.text : "T");
-      return mangle(name) + "_" + std::to_string(v.i);
-    }
+    case ValueKind::Given:
+      // RoboTool leaves the carrier of a given type to the user's CSP, which writes integers
+      // (`nametype Pkg_Chem = {0,1}` in AutonomousChemicalDetector): the k-th value is k.
+      return std::to_string(v.i);
     case ValueKind::Record:
       if (v.elems.size() == 1) return toEventString(v.elems[0], model);
       [[fallthrough]];
@@ -205,8 +203,11 @@ std::string toEventString(const Value& v, const sema::Model& model) {
       joinEvent(out, v.elems, model);
       return out + "}";
     case ValueKind::Seq:
-      if (v.i == 1) {  // a string: CSPM string literal
-        return "\"" + v.stringText() + "\"";
+      if (v.i == 1) {  // a string: CSPM string literal (appended piecewise: GCC 12 warns
+        out = "\"";   // falsely about `"\"" + text + "\""`)
+        out += v.stringText();
+        out += '"';
+        return out;
       }
       out = "<";
       joinEvent(out, v.elems, model);
