@@ -138,10 +138,28 @@ std::optional<csp::Value> ModelResolver::value(std::string_view name) {
   const sema::Model& model = project_.model;
   for (const auto& f : model.files)
     for (const auto& it : f->items)
-      if (const auto* e = ast::as<ast::EnumDecl>(it.get()))
-        for (std::size_t k = 0; k < e->literals.size(); ++k)
-          if (semantics::enumLiteralEventName(e, static_cast<std::int64_t>(k), model) == name)
-            return csp::Value::name(std::string(name));
+      if (const auto* e = ast::as<ast::EnumDecl>(it.get())) {
+        std::vector<csp::Value> literals;
+        for (std::size_t k = 0; k < e->literals.size(); ++k) {
+          std::string literal = semantics::enumLiteralEventName(e, static_cast<std::int64_t>(k), model);
+          if (literal == name) return csp::Value::name(literal);
+          literals.push_back(csp::Value::name(literal));
+        }
+        // The enumeration itself (`Pkg_Enum`): the set of its literals, as RoboTool's datatype.
+        auto qn = model.qualifiedName.find(e);
+        if (qn != model.qualifiedName.end()) {
+          std::string mangled;
+          for (std::size_t i = 0; i < qn->second.size(); ++i) {
+            if (qn->second.compare(i, 2, "::") == 0) {
+              mangled += '_';
+              ++i;
+            } else {
+              mangled += qn->second[i];
+            }
+          }
+          if (mangled == name) return csp::Value::set(std::move(literals));
+        }
+      }
   return std::nullopt;
 }
 
