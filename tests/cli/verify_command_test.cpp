@@ -369,4 +369,38 @@ untimed assertion B : S refines Wrong in the traces model
   EXPECT_NE(ce["failure"].get<std::string>().find("does not allow"), std::string::npos) << ce["failure"];
 }
 
+// --- the case study's R1 can fail ------------------------------------------------------------
+
+std::string readSource(const std::string& relative) {
+  std::ifstream in(fs::path(RC_SOURCE_DIR) / relative);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(VerifyCaseStudy, R1HoldsAndCatchesALateStop) {
+  const std::string model = readSource("examples/exploration-robot/exploration-robot.rct");
+  const std::string properties = readSource("examples/exploration-robot/properties.assertions");
+  ASSERT_FALSE(model.empty());
+  {
+    TempProject p(Files{{"m.rct", model}, {"p.assertions", properties}});
+    auto j = verifyJson(p.path() + " --only R1Stop");
+    ASSERT_NE(findAssertion(j, "R1Stop"), nullptr);
+    EXPECT_EQ((*findAssertion(j, "R1Stop"))["verdict"], "holds") << findAssertion(j, "R1Stop")->dump(2);
+  }
+  // A robot that waits one time unit before stopping breaks R1, right after `cmd`.
+  std::string late = model;
+  const std::string finish = "state Finish {\n\t\tentry Stop()";
+  auto at = late.find(finish);
+  ASSERT_NE(at, std::string::npos);
+  late.replace(at, finish.size(), "state Finish {\n\t\tentry wait(1) ; Stop()");
+  TempProject p(Files{{"m.rct", late}, {"p.assertions", properties}});
+  auto j = verifyJson(p.path() + " --only R1Stop");
+  const auto* r1 = findAssertion(j, "R1Stop");
+  ASSERT_NE(r1, nullptr);
+  ASSERT_EQ((*r1)["verdict"], "fails") << r1->dump(2);
+  const auto& trace = (*r1)["counterexample"]["trace"];
+  ASSERT_GE(trace.size(), 2u);
+  EXPECT_EQ(trace[trace.size() - 1], "tock");
+  EXPECT_EQ(trace[trace.size() - 2], "ExplorationRobot::Movement::cmd.in");
+}
+
 }  // namespace
