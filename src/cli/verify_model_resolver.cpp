@@ -147,18 +147,8 @@ std::optional<csp::Value> ModelResolver::value(std::string_view name) {
         }
         // The enumeration itself (`Pkg_Enum`): the set of its literals, as RoboTool's datatype.
         auto qn = model.qualifiedName.find(e);
-        if (qn != model.qualifiedName.end()) {
-          std::string mangled;
-          for (std::size_t i = 0; i < qn->second.size(); ++i) {
-            if (qn->second.compare(i, 2, "::") == 0) {
-              mangled += '_';
-              ++i;
-            } else {
-              mangled += qn->second[i];
-            }
-          }
-          if (mangled == name) return csp::Value::set(std::move(literals));
-        }
+        if (qn != model.qualifiedName.end() && semantics::mangleQualifiedName(qn->second) == name)
+          return csp::Value::set(std::move(literals));
       }
   return std::nullopt;
 }

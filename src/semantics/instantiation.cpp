@@ -26,18 +26,7 @@ namespace rc::semantics {
 
 namespace {
 
-std::string mangle(const std::string& qualified) {
-  std::string out;
-  for (size_t k = 0; k < qualified.size(); ++k) {
-    if (qualified.compare(k, 2, "::") == 0) {
-      out.push_back('_');
-      ++k;
-    } else {
-      out.push_back(qualified[k]);
-    }
-  }
-  return out;
-}
+std::string mangle(const std::string& qualified) { return mangleQualifiedName(qualified); }
 
 // An environment with no variables: constants' initialisers and `with` values.
 class NoVariables : public Environment {

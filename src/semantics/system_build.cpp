@@ -30,15 +30,7 @@ std::string roboToolName(const sema::Model& model, const Decl& element) {
     auto cut = path.rfind("::");
     path = cut == std::string::npos ? "OP_" + path : path.substr(0, cut + 2) + "OP_" + path.substr(cut + 2);
   }
-  std::string mangled;
-  for (std::size_t i = 0; i < package.size(); ++i) {
-    if (package.compare(i, 2, "::") == 0) {
-      mangled += '_';
-      ++i;
-    } else {
-      mangled += package[i];
-    }
-  }
+  const std::string mangled = mangleQualifiedName(package);
   return mangled.empty() ? path : mangled + "::" + path;
 }
 

@@ -123,18 +123,6 @@ std::size_t hashValue(const Value& v) {
 
 namespace {
 
-std::string mangle(const std::string& qualified) {
-  std::string out;
-  for (size_t k = 0; k < qualified.size(); ++k) {
-    if (qualified.compare(k, 2, "::") == 0) {
-      out.push_back('_');
-      ++k;
-    } else {
-      out.push_back(qualified[k]);
-    }
-  }
-  return out;
-}
 
 std::string realText(double d) {
   if (d == static_cast<double>(static_cast<std::int64_t>(d)) && d > -1e15 && d < 1e15)
@@ -172,12 +160,25 @@ void joinSource(std::string& out, const std::vector<Value>& elems) {
 
 }  // namespace
 
+std::string mangleQualifiedName(std::string_view qualified) {
+  std::string out;
+  for (size_t k = 0; k < qualified.size(); ++k) {
+    if (qualified.compare(k, 2, "::") == 0) {
+      out.push_back('_');
+      ++k;
+    } else {
+      out.push_back(qualified[k]);
+    }
+  }
+  return out;
+}
+
 std::string enumLiteralEventName(const ast::Decl* enumDecl, std::int64_t index, const sema::Model& model) {
   const auto* e = ast::as<ast::EnumDecl>(enumDecl);
   if (!e || index < 0 || static_cast<size_t>(index) >= e->literals.size()) return "?";
   auto it = model.qualifiedName.find(enumDecl);
   std::string enumName = it != model.qualifiedName.end() ? it->second : enumDecl->name.text;
-  return mangle(enumName) + "_" + e->literals[static_cast<size_t>(index)]->name.text;
+  return mangleQualifiedName(enumName) + "_" + e->literals[static_cast<size_t>(index)]->name.text;
 }
 
 std::string toEventString(const Value& v, const sema::Model& model) {

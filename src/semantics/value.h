@@ -76,6 +76,9 @@ std::string enumLiteralEventName(const ast::Decl* enumDecl, std::int64_t index, 
 // `<1, 2>`, `R(| f = 1 |)` — used in configurations of counter-examples.
 std::string toSourceString(const Value& v);
 
+// RoboTool's mangling of a qualified name into one CSP identifier: `a::b::E` → `a_b_E`.
+std::string mangleQualifiedName(std::string_view qualified);
+
 // Compact, canonical byte encoding inside a state vector. The type says how to decode, so
 // the encoding carries no tags: Int as zig-zag varint, Bool/Enum/Given as one byte (varint
 // when larger), Real as 8 bytes, Set/Seq as a length varint then the elements, Tuple/Record
