@@ -18,4 +18,15 @@ for example in examples/exploration-robot; do
   echo "== robochart verify $example"
   "$bin" verify "$example" --no-warnings || status=1
 done
+# The earlier, faulty design: R3 and R4 must FAIL (exit 1), with the paper's counter-example.
+echo
+echo "== robochart verify examples/exploration-robot-v1   (expected: R3 and R4 fail)"
+"$bin" verify examples/exploration-robot-v1 --no-warnings
+v1=$?
+if [ "$v1" -eq 1 ]; then
+  echo "(as expected: the earlier design breaks R3 and R4)"
+else
+  echo "UNEXPECTED: verify of the earlier design exited with $v1 (expected 1: some properties fail)"
+  status=1
+fi
 exit $status

@@ -29,6 +29,7 @@ class RenamedSystem final : public TransitionSystem {
     inner_.forEachSuccessor(state, callback);
   }
   std::string describeState(std::string_view state) const override { return inner_.describeState(state); }
+  const TransitionSystem& inner() const { return inner_; }
 
  private:
   TransitionSystem& inner_;

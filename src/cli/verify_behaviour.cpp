@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "check/renamed_system.h"
+#include "csp/process_system.h"
+
 namespace rc::cli {
 
 namespace {
@@ -9,6 +12,16 @@ namespace {
 std::vector<semantics::MachineConfiguration> configurationOf(const check::TransitionSystem& system,
                                                              std::string_view state) {
   if (const auto* rc = dynamic_cast<const semantics::RoboChartSystem*>(&system)) return rc->configuration(state);
+  if (const auto* renamed = dynamic_cast<const check::RenamedSystem*>(&system))
+    return configurationOf(renamed->inner(), state);
+  // A CSP process over model elements: the configurations of the machines inside it.
+  if (const auto* process = dynamic_cast<const csp::ProcessSystem*>(&system)) {
+    std::vector<semantics::MachineConfiguration> machines;
+    process->forEachEmbeddedState(state, [&](const check::TransitionSystem& inner, std::string_view innerState) {
+      for (auto& m : configurationOf(inner, innerState)) machines.push_back(std::move(m));
+    });
+    if (!machines.empty()) return machines;
+  }
   semantics::MachineConfiguration mc;
   mc.name = "process";
   mc.activity = system.describeState(state);

@@ -46,6 +46,7 @@ struct Evaluator::Impl {
   Script prelude;
   Evaluator::NameHook nameHook;
   Evaluator::EventSetHook eventSetHook;
+  Evaluator::EventHook eventHook;
 
   Impl(DiagnosticEngine& d, size_t& limit) : diags(d), depthLimit(limit) {
     prelude = parseScript(kNoFile, kPrelude, 0, preludeDiags);
@@ -260,7 +261,10 @@ struct Evaluator::Impl {
       case Expr::Kind::Dot: {
         std::vector<Value> parts;
         for (const auto& k : e.kids) parts.push_back(eval(*k, env));
-        return Value::dot(std::move(parts));
+        Value dot = Value::dot(std::move(parts));
+        if (eventHook)
+          if (auto event = eventHook(dot)) return *event;
+        return dot;
       }
       case Expr::Kind::Lambda: {
         auto f = std::make_shared<Function>();
@@ -650,6 +654,8 @@ std::optional<Value> Evaluator::evaluate(const Expr& e, const std::shared_ptr<co
     return std::nullopt;
   }
 }
+
+void Evaluator::setEventHook(EventHook events) { impl_->eventHook = std::move(events); }
 
 void Evaluator::setHooks(NameHook names, EventSetHook eventSets) {
   impl_->nameHook = std::move(names);

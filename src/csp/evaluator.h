@@ -66,6 +66,11 @@ class Evaluator {
   using NameHook = std::function<std::optional<Value>(std::string_view name)>;
   using EventSetHook = std::function<std::optional<Value>(const std::vector<Value>& members, std::string* error)>;
   void setHooks(NameHook names, EventSetHook eventSets);
+  // `events` turns a dotted value that is a complete event of a channel (`c.in.3`) into the
+  // event's canonical form, the one `{| c |}` and the model's alphabets hold, so sets, `member`
+  // and `==` treat both spellings of one event alike. It returns nullopt for other values.
+  using EventHook = std::function<std::optional<Value>(const Value& dot)>;
+  void setEventHook(EventHook events);
 
   // Nesting depth of evaluation beyond which evaluation stops with a diagnostic.
   void setDepthLimit(size_t limit) { depthLimit_ = limit; }

@@ -76,6 +76,7 @@ ProcessLibrary::ProcessLibrary(Evaluator& evaluator, DiagnosticEngine& diags, Mo
     : eval_(evaluator), diags_(diags), resolver_(resolver) {
   eval_.setHooks([this](std::string_view name) { return hookName(name); },
                  [this](const std::vector<Value>& members, std::string* error) { return hookEventSet(members, error); });
+  eval_.setEventHook([this](const Value& dot) { return hookEvent(dot); });
   prelude_ = std::make_unique<Script>(parseScript(kToolkitFile, kToolkit, 0, diags_));
   for (Decl& d : prelude_->decls) detach(d);
   eval_.load(*prelude_);
@@ -85,7 +86,10 @@ ProcessLibrary::ProcessLibrary(Evaluator& evaluator, DiagnosticEngine& diags, Mo
   usesTime_ = false;  // the toolkit alone does not make a script timed
 }
 
-ProcessLibrary::~ProcessLibrary() { eval_.setHooks(nullptr, nullptr); }
+ProcessLibrary::~ProcessLibrary() {
+  eval_.setHooks(nullptr, nullptr);
+  eval_.setEventHook(nullptr);
+}
 
 bool ProcessLibrary::load(const Script& script) {
   eval_.load(script);
@@ -266,6 +270,23 @@ std::optional<Value> ProcessLibrary::hookName(std::string_view name) {
   return resolver_->value(name);
 }
 
+// `c.f1.f2` with every field of channel c given: the event's name, as `{| c |}` spells it.
+std::optional<Value> ProcessLibrary::hookEvent(const Value& dot) {
+  std::vector<Value> parts;
+  flatten(dot, parts);
+  if (parts.empty() || parts[0].kind != Value::Kind::Name) return std::nullopt;
+  const auto* events = channelEvents(parts[0].text);
+  if (!events || events->empty()) return std::nullopt;
+  // A prefix of events (`c.in` of `c.in.3`) stays a dotted value. (Channels have one arity; the
+  // last event is checked too so that a resolver mixing arities is not misread.)
+  for (const auto* fields : {&events->front(), &events->back()}) {
+    std::vector<Value> full = {parts[0]};
+    for (const auto& f : *fields) flatten(f, full);
+    if (full.size() != parts.size()) return std::nullopt;
+  }
+  return Value::name(eventNameOf(dot));
+}
+
 // `{| m1, m2 |}`: every event whose components start with those of some member.
 std::optional<Value> ProcessLibrary::hookEventSet(const std::vector<Value>& members, std::string* error) {
   std::vector<Value> out;
@@ -273,7 +294,8 @@ std::optional<Value> ProcessLibrary::hookEventSet(const std::vector<Value>& memb
     std::vector<Value> parts;
     flatten(m, parts);
     if (parts.empty() || parts[0].kind != Value::Kind::Name) {
-      *error = "'" + toString(m) + "' is not a channel or an event";
+      std::string text = toString(m);  // (built in steps: GCC 12 -O3 warns wrongly on a + chain here)
+      error->assign("'").append(text).append("' is not a channel or an event");
       return std::nullopt;
     }
     const auto* events = channelEvents(parts[0].text);

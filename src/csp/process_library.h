@@ -81,6 +81,7 @@ class ProcessLibrary {
   void loadDecl(const Decl& d, bool timed, bool predefined, std::map<std::string, bool, std::less<>>& seen, bool& ok);
   std::optional<Value> hookName(std::string_view name);
   std::optional<Value> hookEventSet(const std::vector<Value>& members, std::string* error);
+  std::optional<Value> hookEvent(const Value& dot);
 
   Evaluator& eval_;
   DiagnosticEngine& diags_;

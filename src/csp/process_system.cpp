@@ -300,4 +300,24 @@ std::string ProcessSystem::describeState(std::string_view state) const {
   return out;
 }
 
+void ProcessSystem::forEachEmbeddedState(
+    std::string_view state, const std::function<void(const check::TransitionSystem&, std::string_view)>& visit) const {
+  uint32_t node = 0;
+  std::memcpy(&node, state.data(), 4);
+  auto walk = [&](auto& self, uint32_t id) -> void {
+    const Node& n = nodes_[id];
+    switch (n.kind) {
+      case K::Model: visit(*subs_[n.a]->system, subs_[n.a]->states[n.b]); break;
+      case K::Ext: case K::Int: case K::Seq: case K::Interrupt: case K::Timeout: case K::Par: case K::APar:
+        self(self, n.a);
+        // The right of `;` is not running yet: only its left side has a state to show.
+        if (n.kind != K::Seq) self(self, n.b);
+        break;
+      case K::Hide: case K::Rename: case K::Prio: case K::TimedPrio: self(self, n.a); break;
+      default: break;
+    }
+  };
+  walk(walk, node);
+}
+
 }  // namespace rc::csp

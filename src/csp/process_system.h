@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 // A CSP process as a check::TransitionSystem: the operational semantics of CSP (FDR's), with
 // FDR's tock translation inside Timed(OneStep) sections.
 //
@@ -49,6 +50,10 @@ class ProcessSystem final : public check::TransitionSystem {
   void initialState(std::string& out) override;
   void forEachSuccessor(std::string_view state, check::SuccessorCallback callback) override;
   std::string describeState(std::string_view state) const override;
+  // Calls `visit` with each model element's system and state inside the process term of `state`
+  // (left to right), so counter-examples can show the machines' configurations.
+  void forEachEmbeddedState(std::string_view state,
+                            const std::function<void(const check::TransitionSystem&, std::string_view)>& visit) const;
 
   size_t errors() const { return errors_; }
   size_t nodeCount() const { return nodes_.size(); }

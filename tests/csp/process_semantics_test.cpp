@@ -54,6 +54,17 @@ TEST(CspProcessSemantics, ChoicesAndStability) {
   EXPECT_EQ(reachable(*in).size(), 4u);  // I, a -> STOP, b -> STOP, STOP
 }
 
+// `{e.0.1}` and `{| e |}` spell events two ways; set operations must see one event.
+TEST(CspProcessSemantics, DottedEventsAndEnumeratedSetsAgree) {
+  EXPECT_EQ(tracesOf("P = [] x : diff({| n |}, {n.1}) @ x -> STOP\n", "P", 2), "<> | n.0 | n.2");
+  EXPECT_EQ(tracesOf("P = [] x : diff({| e |}, {e.0.1, e.1.0, e.1.1}) @ x -> STOP\n", "P", 2), "<> | e.0.0");
+  EXPECT_EQ(tracesOf("P = if member(n.2, {| n |}) and card(union({| a |}, {a})) == 1 then a -> STOP else STOP\n", "P", 2),
+            "<> | a");
+  EXPECT_EQ(tracesOf("P = [] x : {| n |} @ (if x == n.1 then x -> STOP else STOP)\n", "P", 2), "<> | n.1");
+  // A prefix of the events of a channel stays a prefix: `{| e.1 |}` is e.1.0 and e.1.1.
+  EXPECT_EQ(tracesOf("P = [] x : {| e.1 |} @ x -> STOP\n", "P", 2), "<> | e.1.0 | e.1.1");
+}
+
 TEST(CspProcessSemantics, ReplicatedOperators) {
   EXPECT_EQ(tracesOf("P = [] x:{0,1} @ n.x -> STOP\n", "P", 2), "<> | n.0 | n.1");
   EXPECT_EQ(tracesOf("P = |~| x:{0,2} @ n!x -> STOP\n", "P", 2), "<> | n.0 | n.2");
