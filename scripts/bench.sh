@@ -50,3 +50,4 @@ for b in data["benchmarks"]:
           f"{b['bytes_per_pair']:.1f} B/pair")
 PY
 rm -f "$out"
+scripts/bench-case-study.sh "$build/src/cli/robochart"
