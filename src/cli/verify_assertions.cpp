@@ -15,11 +15,16 @@ std::string canonical(const std::string& path) {
   return ec ? path : c.string();
 }
 
+struct CspAssert {
+  const csp::Decl* decl = nullptr;
+  bool timed = false;  // inside a Timed section
+};
+
 // Assert declarations of a parsed csp script, nested `Timed(…) { … }` sections included.
-void collectAsserts(const std::vector<csp::Decl>& decls, std::vector<const csp::Decl*>& out) {
+void collectAsserts(const std::vector<csp::Decl>& decls, bool timed, std::vector<CspAssert>& out) {
   for (const auto& d : decls) {
-    if (d.kind == csp::Decl::Kind::Other && d.name == "assert") out.push_back(&d);
-    if (d.kind == csp::Decl::Kind::Timed) collectAsserts(d.nested, out);
+    if (d.kind == csp::Decl::Kind::Other && d.name == "assert") out.push_back({&d, timed});
+    if (d.kind == csp::Decl::Kind::Timed) collectAsserts(d.nested, true, out);
   }
 }
 
@@ -47,16 +52,18 @@ std::vector<AssertionEntry> collectAssertions(const sema::Model& model, const st
         // again here only to find its assert lines, ignoring diagnostics.
         DiagnosticEngine scratch;
         csp::Script script = csp::parseScript(file->id, block->text, block->textRange.begin, scratch);
-        std::vector<const csp::Decl*> asserts;
-        collectAsserts(script.decls, asserts);
+        std::vector<CspAssert> asserts;
+        collectAsserts(script.decls, false, asserts);
         for (std::size_t i = 0; i < asserts.size(); ++i) {
           AssertionEntry e;
           e.name = block->name.text + "#" + std::to_string(i + 1);
           e.file = file.get();
           e.path = path;
-          e.line = model.sources->lineCol(file->id, asserts[i]->range.begin).line;
+          e.line = model.sources->lineCol(file->id, asserts[i].decl->range.begin).line;
           e.block = block;
-          e.cspText = asserts[i]->rawText;
+          e.cspText = asserts[i].decl->rawText;
+          e.cspRange = asserts[i].decl->rawRange;
+          e.cspTimed = asserts[i].timed;
           entries.push_back(std::move(e));
         }
       }

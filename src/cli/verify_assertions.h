@@ -17,7 +17,9 @@ struct AssertionEntry {
   unsigned line = 0;
   const ast::AssertionDecl* assertion = nullptr;  // null for an assert line of a csp block
   const ast::CspBlock* block = nullptr;           // the block of a `BLOCK#N` entry
-  std::string cspText;                             // that assert line, for messages
+  std::string cspText;                             // that assert line (from `assert`), for messages
+  SourceRange cspRange;                            // where cspText lies in the file
+  bool cspTimed = false;                           // written inside a Timed(…) { … } section
 };
 
 // `onlyFiles` empty: every .assertions file of the project; else only the files whose

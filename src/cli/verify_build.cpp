@@ -25,7 +25,7 @@ void collect(const SourceManager& sources, const DiagnosticEngine& diags, BuiltS
 BuiltSystem buildElementSystem(const sema::Project& project, const BuildRequest& request) {
   BuiltSystem built;
   semantics::InstantiationRequest ir;
-  ir.domain = semantics::DomainKind::Finite;
+  ir.domain = request.domain;
   ir.timed = request.timed;
   ir.assertionsFile = request.assertionsFile;
   ir.with = request.with;

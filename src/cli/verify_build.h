@@ -21,6 +21,8 @@ struct BuildRequest {
   std::vector<std::pair<std::string, std::string>> sets;  // --set, level 5
   std::vector<std::string> roots;                  // folders searched for instantiations.csp
   const ast::Decl* observedClock = nullptr;
+  // Finite for checking; Concrete (unbounded integers, doubles) for replaying recorded traces.
+  semantics::DomainKind domain = semantics::DomainKind::Finite;
 };
 
 struct BuiltSystem {

@@ -7,6 +7,7 @@
 #include "check/checks.h"
 #include "cli/verify_behaviour.h"
 #include "cli/verify_build.h"
+#include "cli/verify_csp_assert.h"
 #include "cli/verify_refinement.h"
 #include "cli/verify_target.h"
 
@@ -290,11 +291,7 @@ AssertionResult verifyAssertion(const sema::Project& project, const AssertionEnt
                                 const VerifySettings& settings) {
   const sema::Model& model = project.model;
   AssertionResult result = baseResult(entry);
-  if (!entry.assertion) {
-    result.semantics = timingWord(entry.block->timing);
-    return finished(std::move(result), AssertionVerdict::Unsupported,
-                    fmt::format("an assert of csp block '{}' is a CSP process: {}", entry.block->name.text, kPart2));
-  }
+  if (!entry.assertion) return verifyCspAssert(project, entry, settings);
   const ast::AssertionDecl& a = *entry.assertion;
   result.semantics = timingWord(a.timing);
   if (needsProcesses(model, a)) {

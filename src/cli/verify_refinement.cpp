@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <chrono>
 #include <memory>
 
@@ -60,12 +61,13 @@ check::RefinementModel refinementModel(const ast::AssertionDecl& a) {
 // Everything one semantics of one assertion needs, alive until the check is rendered.
 class ProcessRun {
  public:
-  ProcessRun(const sema::Project& project, const AssertionEntry& entry, const VerifySettings& settings, bool timed)
-      : project_(project), entry_(entry), settings_(settings), timed_(timed), evaluator_(cspDiags_) {
+  ProcessRun(const sema::Project& project, const AssertionEntry& entry, const ProcessQuery& query,
+             const VerifySettings& settings, bool timed)
+      : project_(project), entry_(entry), query_(query), settings_(settings), timed_(timed), evaluator_(cspDiags_) {
     result_.semantics = timed ? "timed" : "untimed";
     base_.timed = timed;
     base_.assertionsFile = entry.file;
-    base_.with = &entry.assertion->with;
+    base_.with = query.with;
     base_.sets = settings.sets;
     base_.roots = settings.roots;
   }
@@ -128,14 +130,83 @@ class ProcessRun {
     semantics::InstantiationRequest r;
     r.timed = timed_;
     r.assertionsFile = entry_.file;
-    r.with = &entry_.assertion->with;
+    r.with = query_.with;
     r.sets = settings_.sets;
     r.roots = settings_.roots;
     return r;
   }
 
-  // One side of the assertion: a model element or a process of a csp block.
-  check::TransitionSystem* side(const ast::QualifiedName& qn, std::string* elementName) {
+  // A process expression of an assert line, defined as a fresh global process of its own
+  // script (loaded after the csp blocks, so it sees their definitions) and compiled.
+  check::TransitionSystem* expressionSide(const ProcessSide& side) {
+    if (!library_ && !prepareCsp()) return nullptr;
+    const bool atom = side.text == "STOP" || side.text == "SKIP" || side.text == "TSTOP" || side.text == "TSKIP";
+    if (isPlainName(side.text) && !atom) return namedProcess(side);
+    auto script = std::make_unique<csp::Script>();
+    csp::Decl d;
+    d.kind = csp::Decl::Kind::UnparsedProcess;
+    // Named by its text, so that counter-examples show it; a second side with the same text
+    // gets its own definition rather than replacing the first one's.
+    d.name = library_->definesProcess(side.text) ? fmt::format("{} #{}", side.text, scripts_.size()) : side.text;
+    d.range = d.nameRange = d.rawRange = side.range;
+    d.rawText = side.text;
+    const std::string name = d.name;
+    if (side.timed) {
+      csp::Decl timedSection;
+      timedSection.kind = csp::Decl::Kind::Timed;
+      timedSection.name = "Timed";
+      timedSection.range = side.range;
+      timedSection.nested.push_back(std::move(d));
+      script->decls.push_back(std::move(timedSection));
+    } else {
+      script->decls.push_back(std::move(d));
+    }
+    scripts_.push_back(std::move(script));
+    std::size_t mark = cspDiags_.all().size();
+    if (!library_->load(*scripts_.back()) || cspDiags_.all().size() > mark) {
+      error(cspError(mark, fmt::format("'{}' is not a process", side.text)));
+      return nullptr;
+    }
+    auto ps = library_->compile(name, {}, side.range);
+    if (!ps || cspError(mark, "") != "") {
+      error(cspError(mark, fmt::format("'{}' does not compile", side.text)));
+      return nullptr;
+    }
+    processes_.push_back(std::move(ps));
+    return processes_.back().get();
+  }
+
+  static bool isPlainName(std::string_view text) {
+    if (text.empty() || !(std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_')) return false;
+    for (char c : text)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '\'' || c == ':')) return false;
+    return true;
+  }
+
+  // An assert line's side that is just a name: a process of the csp blocks or of the model.
+  check::TransitionSystem* namedProcess(const ProcessSide& side) {
+    if (!library_->isProcessName(side.text)) {
+      Diagnostic d;
+      d.range = side.range;
+      d.message = fmt::format("'{}' is not a process of the csp blocks of this file (for the {} semantics)", side.text,
+                              result_.semantics);
+      error(diagnosticLine(project_.sources, d));
+      return nullptr;
+    }
+    std::size_t mark = cspDiags_.all().size();
+    auto ps = library_->compile(side.text, {}, side.range);
+    if (!ps || cspError(mark, "") != "") {
+      error(cspError(mark, fmt::format("process '{}' does not compile", side.text)));
+      return nullptr;
+    }
+    processes_.push_back(std::move(ps));
+    return processes_.back().get();
+  }
+
+  // One side of the assertion: a model element, a process of a csp block, or an expression.
+  check::TransitionSystem* side(const ProcessSide& side, std::string* elementName) {
+    if (!side.name) return expressionSide(side);
+    const ast::QualifiedName& qn = *side.name;
     const ast::Decl* d = project_.model.target(qn);
     if (!d) {
       error(fmt::format("'{}' names neither a model element nor a csp process", qn.str()));
@@ -199,44 +270,44 @@ class ProcessRun {
   }
 
   void check() {
-    const ast::AssertionDecl& a = *entry_.assertion;
-    switch (a.assertionKind) {
-      case AssertionKind::Refines:
-      case AssertionKind::DoesNotRefine:
-      case AssertionKind::Equals:
-      case AssertionKind::NotEqual:
+    switch (query_.form) {
+      case ProcessQuery::Form::Refinement:
+      case ProcessQuery::Form::Equivalence:
         return refinement();
-      default:
+      case ProcessQuery::Form::Property:
         return unary();
     }
   }
 
+  RenderedBehaviour render(const check::TransitionSystem& sys, const check::CounterExample& trace) {
+    RenderedBehaviour b = renderBehaviour(sys, trace, result_.semantics);
+    if (!query_.failureText.empty()) b.failure = query_.failureText;
+    return b;
+  }
+
   void refinement() {
-    const ast::AssertionDecl& a = *entry_.assertion;
-    std::string lhsName, rhsName;
-    check::TransitionSystem* lhs = side(a.lhs, &lhsName);
-    if (!lhs) return;
-    check::TransitionSystem* rhs = side(a.rhs, &rhsName);
-    if (!rhs) return;
-    // Two model elements compared: the left one's events are renamed onto the right one's
-    // (RoboTool does the same, semantics.md §10.2).
+    std::string specName, implName;
+    check::TransitionSystem* spec = side(query_.spec, &specName);
+    if (!spec) return;
+    check::TransitionSystem* impl = side(query_.impl, &implName);
+    if (!impl) return;
     std::unique_ptr<check::RenamedSystem> renamed;
-    if (!lhsName.empty() && !rhsName.empty() && lhsName != rhsName) {
+    if (query_.renameElements && !specName.empty() && !implName.empty() && specName != implName) {
       renamed = std::make_unique<check::RenamedSystem>(
-          *lhs, [&](std::string_view n) { return check::replacePrefix(n, lhsName, rhsName); });
-      lhs = renamed.get();
+          *impl, [&](std::string_view n) { return check::replacePrefix(n, implName, specName); });
+      impl = renamed.get();
     }
-    const check::RefinementModel model = refinementModel(a);
-    const bool negated = a.assertionKind == AssertionKind::DoesNotRefine || a.assertionKind == AssertionKind::NotEqual;
+    const check::RefinementModel model = query_.model;
+    const bool negated = query_.negated;
     check::CheckResult r;
-    const check::TransitionSystem* impl = lhs;
-    if (a.assertionKind == AssertionKind::Refines || a.assertionKind == AssertionKind::DoesNotRefine) {
-      r = check::checkRefinement(*rhs, *lhs, model, options());
+    const check::TransitionSystem* shown = impl;  // whose behaviour the counter-example is
+    if (query_.form == ProcessQuery::Form::Refinement) {
+      r = check::checkRefinement(*spec, *impl, model, options());
     } else {
-      check::EquivalenceResult e = check::checkEquivalence(*lhs, *rhs, model, options());
+      check::EquivalenceResult e = check::checkEquivalence(*impl, *spec, model, options());
       r = std::move(e.result);
-      if (e.failed == check::EquivalenceResult::Failed::FirstDoesNotRefineSecond) impl = lhs;
-      if (e.failed == check::EquivalenceResult::Failed::SecondDoesNotRefineFirst) impl = rhs;
+      if (e.failed == check::EquivalenceResult::Failed::FirstDoesNotRefineSecond) shown = impl;
+      if (e.failed == check::EquivalenceResult::Failed::SecondDoesNotRefineFirst) shown = spec;
     }
     result_.states += r.stats.states;
     result_.transitions += r.stats.transitions;
@@ -248,28 +319,29 @@ class ProcessRun {
     const std::string what = fmt::format("in the {} model", check::refinementModelName(model));
     if (refines != negated) {
       result_.verdict = AssertionVerdict::Holds;
-      if (!refines && r.counterExample) result_.witness = renderBehaviour(*impl, *r.counterExample, result_.semantics);
+      if (!refines && r.counterExample) result_.witness = render(*shown, *r.counterExample);
       if (refines) result_.message = what;
       return;
     }
     result_.verdict = AssertionVerdict::Fails;
     if (r.counterExample) {
-      result_.counterexample = renderBehaviour(*impl, *r.counterExample, result_.semantics);
+      result_.counterexample = render(*shown, *r.counterExample);
     } else {
-      result_.counterexample = noBehaviour(
-          result_.semantics, fmt::format("the refinement holds {} ({} pairs explored)", what, r.stats.states));
+      const std::string holds = query_.refinesText.empty() ? fmt::format("the refinement holds {}", what) : query_.refinesText;
+      result_.counterexample =
+          noBehaviour(result_.semantics, fmt::format("{} ({} pairs explored)", holds, r.stats.states));
     }
   }
 
   void unary() {
-    const ast::AssertionDecl& a = *entry_.assertion;
-    check::TransitionSystem* sys = side(a.lhs, nullptr);
+    check::TransitionSystem* sys = side(query_.spec, nullptr);
     if (!sys) return;
     check::CheckOptions o = options();
     check::CheckResult r;
-    switch (a.assertionKind) {
+    switch (query_.property) {
       case AssertionKind::DeadlockFree:
-        r = timed_ ? check::checkTimedDeadlockFree(*sys, o) : check::checkDeadlockFree(*sys, o);
+        if (query_.fdrDeadlock) r = check::checkDeadlockFree(*sys, o, query_.deadlockModel);
+        else r = timed_ ? check::checkTimedDeadlockFree(*sys, o) : check::checkDeadlockFree(*sys, o);
         break;
       case AssertionKind::DivergenceFree: r = check::checkDivergenceFree(*sys, o); break;
       case AssertionKind::Deterministic: r = check::checkDeterministic(*sys, o); break;
@@ -286,18 +358,19 @@ class ProcessRun {
     if (runtimeErrors()) return;
     if (r.verdict == check::Verdict::Error) return error(r.message);
     const bool propertyHolds = r.verdict == check::Verdict::Holds;
-    if (propertyHolds != a.negated) {
+    if (propertyHolds != query_.negated) {
       result_.verdict = AssertionVerdict::Holds;
-      if (!propertyHolds && r.counterExample) result_.witness = renderBehaviour(*sys, *r.counterExample, result_.semantics);
+      if (!propertyHolds && r.counterExample) result_.witness = render(*sys, *r.counterExample);
       return;
     }
     result_.verdict = AssertionVerdict::Fails;
-    if (r.counterExample) result_.counterexample = renderBehaviour(*sys, *r.counterExample, result_.semantics);
+    if (r.counterExample) result_.counterexample = render(*sys, *r.counterExample);
     else result_.counterexample = noBehaviour(result_.semantics, "the property holds");
   }
 
   const sema::Project& project_;
   const AssertionEntry& entry_;
+  const ProcessQuery& query_;
   const VerifySettings& settings_;
   bool timed_;
   BuildRequest base_;
@@ -312,12 +385,47 @@ class ProcessRun {
   SemanticsResult result_;
 };
 
+// The query an `assertion` item asks.
+ProcessQuery queryOf(const ast::AssertionDecl& a) {
+  ProcessQuery q;
+  q.with = &a.with;
+  q.model = refinementModel(a);
+  switch (a.assertionKind) {
+    case AssertionKind::Refines:
+    case AssertionKind::DoesNotRefine:
+    case AssertionKind::Equals:
+    case AssertionKind::NotEqual:
+      // `P refines Q` is Q ⊑ P: the right side is the specification.
+      q.form = a.assertionKind == AssertionKind::Refines || a.assertionKind == AssertionKind::DoesNotRefine
+                   ? ProcessQuery::Form::Refinement
+                   : ProcessQuery::Form::Equivalence;
+      q.negated = a.assertionKind == AssertionKind::DoesNotRefine || a.assertionKind == AssertionKind::NotEqual;
+      q.spec.name = &a.rhs;
+      q.impl.name = &a.lhs;
+      q.renameElements = true;
+      break;
+    default:
+      q.form = ProcessQuery::Form::Property;
+      q.property = a.assertionKind;
+      q.negated = a.negated;
+      q.spec.name = &a.lhs;
+      break;
+  }
+  return q;
+}
+
 }  // namespace
+
+SemanticsResult verifyProcessQuery(const sema::Project& project, const AssertionEntry& entry,
+                                   const ProcessQuery& query, const VerifySettings& settings, bool timed) {
+  ProcessRun run(project, entry, query, settings, timed);
+  return run.run();
+}
 
 SemanticsResult verifyWithProcesses(const sema::Project& project, const AssertionEntry& entry,
                                     const VerifySettings& settings, bool timed) {
-  ProcessRun run(project, entry, settings, timed);
-  return run.run();
+  const ProcessQuery query = queryOf(*entry.assertion);
+  return verifyProcessQuery(project, entry, query, settings, timed);
 }
 
 }  // namespace rc::cli

@@ -201,6 +201,41 @@ const std::vector<Value>* MachineStepper::carrierOf(const sema::Type* t, SourceR
   return values;
 }
 
+bool MachineStepper::deferInputsOf(const sema::Type* t) const {
+  const ValueDomain& domain = setup_.instantiation->domain();
+  return domain.kind() == DomainKind::Concrete && domain.carrier(t, nullptr) == nullptr;
+}
+
+bool MachineStepper::completeInput(Config& next, int instance, const LocalMove& move, const Value& value) {
+  Frame& f = top(next, instance);
+  const MachineDef& def = defOf(f);
+  switch (move.deferred) {
+    case LocalMove::Deferred::No:
+      return false;
+    case LocalMove::Deferred::Trigger: {
+      const Transition& t = def.transitions[move.site];
+      if (t.inputVar && !assignName(next, instance, *t.inputVar, value)) return false;
+      fire(next, instance, move.site);
+      return true;
+    }
+    case LocalMove::Deferred::Main: {
+      const Instr& in = def.code[f.main.pc];
+      if (in.inputVar && !assignName(next, instance, *in.inputVar, value)) return false;
+      ++top(next, instance).main.pc;
+      settle(next, instance);
+      return true;
+    }
+    case LocalMove::Deferred::During: {
+      const Instr& in = def.code[f.during[move.site].pc];
+      if (in.inputVar && !assignName(next, instance, *in.inputVar, value)) return false;
+      ++top(next, instance).during[move.site].pc;
+      normalizeDuring(next, instance, move.site);
+      return true;
+    }
+  }
+  return false;
+}
+
 std::vector<int> MachineStepper::pathOf(const Frame& f) const {
   std::vector<int> path;
   const MachineDef& def = defOf(f);
@@ -628,6 +663,15 @@ void MachineStepper::offerTransition(const Config& c, int instance, int transiti
         emit(nullptr);
         return;
       }
+      if (deferInputsOf(type)) {
+        Scratch nextScratch(*this, c, instance);
+        Config& next = nextScratch.config();
+        if (readBeforeReset) next.clockReadBeforeReset = true;
+        move.deferred = LocalMove::Deferred::Trigger;
+        move.site = transition;
+        sink(move, next);
+        return;
+      }
       const auto* values = carrierOf(type, t.decl->range);
       if (!values) return;
       for (const Value& v : *values) {
@@ -687,6 +731,12 @@ void MachineStepper::mainMoves(const Config& c, int instance, const Sink& sink) 
         ++top(next, instance).main.pc;
         settle(next, instance);
         sink(move, next);
+        return;
+      }
+      if (deferInputsOf(type)) {
+        Scratch nextScratch(*this, c, instance);
+        move.deferred = LocalMove::Deferred::Main;
+        sink(move, nextScratch.config());
         return;
       }
       const auto* values = carrierOf(type, in.range);
@@ -815,6 +865,13 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
         Config& next = nextScratch.config();
         move.value = Value::unit();
         finish(next);
+        return;
+      }
+      if (deferInputsOf(type)) {
+        Scratch nextScratch(*this, c, instance);
+        move.deferred = LocalMove::Deferred::During;
+        move.site = depth;
+        sink(move, nextScratch.config());
         return;
       }
       const auto* values = carrierOf(type, in.range);

@@ -27,6 +27,13 @@ struct LocalMove {
   int index = kNone;  // Event: MachineEvent index in `def`; Call: CallEvent index in `def`
   bool out = false;   // Event direction
   Value value;        // Event: the value (Unit when untyped); Call: a Tuple of the arguments
+  // An input whose type has no enumerable carrier (the concrete domain): the move is offered
+  // once, `next` is the configuration BEFORE the input, and the system supplies the value
+  // (from a buffer, a synchronising output or the event being replayed) through
+  // MachineStepper::completeInput.
+  enum class Deferred : std::uint8_t { No, Trigger, Main, During };
+  Deferred deferred = Deferred::No;
+  int site = kNone;  // Trigger: the transition; During: the depth of the during thread
 };
 
 struct StepperSetup {
@@ -71,6 +78,10 @@ class MachineStepper {
 
   // Applies the `next` half of an Event/Call move chosen by the system after it has been
   // offered (moves() already did it; this exists for documentation symmetry).
+
+  // Completes a deferred input move with `value` (assigns the input variable, then goes on as
+  // the move would have); false when the value cannot be taken (outside the variable's type).
+  bool completeInput(Config& next, int instance, const LocalMove& move, const Value& value);
 
   // Can the instance let one time unit pass? (Maximal progress over τ is the system's rule.)
   bool canTock(const Config& c, int instance);
@@ -143,6 +154,8 @@ class MachineStepper {
   std::size_t scratchDepth_ = 0;
   void fail(const std::string& message, SourceRange range);
   const std::vector<Value>* carrierOf(const sema::Type* t, SourceRange where);
+  // In the concrete domain: does `t` have no enumerable carrier (its inputs are deferred)?
+  bool deferInputsOf(const sema::Type* t) const;
 
   StepperSetup setup_;
   ExpressionEvaluator evaluator_;

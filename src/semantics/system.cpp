@@ -5,6 +5,8 @@
 // progress, semantics.md §6.1 and §9).
 #include "semantics/system.h"
 
+#include <unordered_map>
+
 #include <algorithm>
 #include <span>
 
@@ -89,6 +91,7 @@ class System final : public RoboChartSystem {
     return c.clockReadBeforeReset;
   }
   const std::optional<std::string>& runtimeError() const override { return stepper_.error(); }
+  void setReplayEvent(std::string_view event) override { replay_.assign(event); }
   const ast::Decl& element() const override { return element_; }
   const std::string& elementName() const override { return s_->elementName; }
 
@@ -127,7 +130,14 @@ class System final : public RoboChartSystem {
   SystemOptions options_;
   MachineStepper stepper_;
   Layout layout_;
-  std::vector<std::string> names_;
+  // Event names by id; in the concrete domain they grow as events of dynamic channels occur.
+  mutable std::vector<std::string> names_;
+  mutable std::unordered_map<std::string, std::uint32_t> dynamicIds_;
+  std::string replay_;  // setReplayEvent
+  // A deferred input completed with `value` into a copy of `next` (combined_ is left alone).
+  Config deferredNext_;
+  // The value the replayed event gives a deferred visible input on `channel`, if it is one.
+  std::optional<Value> replayValue(int channel) const;
   // Per instance, indexed by eventBase_[def] + event index: the bindings, resolved by name
   // on first use (a vector index per move instead of a map lookup).
   struct CachedBindings {
@@ -153,6 +163,7 @@ class System final : public RoboChartSystem {
 void System::buildNames() {
   names_.clear();
   for (const Channel& c : s_->channels) {
+    if (c.dynamic) continue;  // named as its events occur (eventId)
     std::vector<const std::vector<Value>*> carriers;
     for (const sema::Type* t : c.components) carriers.push_back(inst_.domain().carrier(t, nullptr));
     std::size_t perDirection = 1;
@@ -179,6 +190,23 @@ void System::buildNames() {
 
 std::uint32_t System::eventId(int channel, bool out, const Value& v) const {
   const Channel& c = s_->channels[channel];
+  if (c.dynamic) {
+    std::string name = c.name;
+    if (c.directional) name += out ? ".out" : ".in";
+    if (c.components.size() == 1) {
+      const Value& single = v.kind == ValueKind::Tuple && v.elems.size() == 1 ? v.elems[0] : v;
+      name += '.';
+      name += toEventString(single, inst_.model());
+    } else {
+      for (const Value& e : v.elems) {
+        name += '.';
+        name += toEventString(e, inst_.model());
+      }
+    }
+    auto [it, added] = dynamicIds_.emplace(name, static_cast<std::uint32_t>(names_.size()));
+    if (added) names_.push_back(std::move(name));
+    return it->second;
+  }
   std::size_t perDirection = 1;
   for (auto r : c.radix) perDirection *= std::max<std::size_t>(r, 1);
   std::size_t index = 0;
@@ -197,6 +225,14 @@ std::uint32_t System::eventId(int channel, bool out, const Value& v) const {
     }
   }
   return c.base + static_cast<std::uint32_t>((c.directional && out ? perDirection : 0) + index);
+}
+
+std::optional<Value> System::replayValue(int channel) const {
+  const Channel& c = s_->channels[channel];
+  if (replay_.empty() || c.components.size() != 1) return std::nullopt;
+  std::string prefix = c.name + (c.directional ? ".in." : ".");
+  if (replay_.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
+  return parseEventValue(std::string_view(replay_).substr(prefix.size()), c.components[0], inst_.model(), true);
 }
 
 const std::vector<Binding>* System::bindingsOf(int instance, const LocalMove& m) {
@@ -272,6 +308,48 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
     ++count;
   };
 
+  // A deferred input (concrete domain) of instance `i`: its value comes from the buffer it
+  // reads, from the output of the instance it synchronises with (each pair once, from the
+  // lower-numbered instance: here when that is the reader, in emitMove when it is the sender),
+  // or from the event being replayed.
+  auto emitDeferred = [&](int i, const LocalMove& m, const Config& next) {
+    const auto* bindings = bindingsOf(i, m);
+    if (!bindings) return;
+    for (const Binding& b : *bindings) {
+      std::optional<Value> value;
+      switch (b.kind) {
+        case Binding::Kind::Visible: value = replayValue(b.channel); break;
+        case Binding::Kind::AsyncReceive:
+          if (c.buffers[b.buffer]) value = *c.buffers[b.buffer];
+          break;
+        case Binding::Kind::Sync: {
+          if (b.peer <= i && b.peer != i) break;  // paired from the lower instance's side
+          for (const Pending& q : moves(b.peer)) {
+            if (q.move.kind != MoveKind::Event || !q.move.out || q.move.deferred != LocalMove::Deferred::No) continue;
+            if (s_->defs[q.move.def]->events[q.move.index].name != b.peerEvent) continue;
+            deferredNext_ = next;
+            if (!stepper_.completeInput(deferredNext_, i, m, q.move.value)) continue;
+            combined_ = deferredNext_;
+            merge(combined_, q.next, b.peer);
+            emit(check::kTau, combined_);
+          }
+          break;
+        }
+        default: break;  // hidden or unconnected: a value from nowhere cannot be replayed
+      }
+      if (!value) continue;
+      deferredNext_ = next;
+      if (!stepper_.completeInput(deferredNext_, i, m, *value)) continue;
+      if (b.kind == Binding::Kind::AsyncReceive) {
+        deferredNext_.buffers[b.buffer].reset();
+        emitLocal(check::kTau, i, deferredNext_);
+      } else {
+        std::uint32_t id = eventId(b.channel, false, *value);
+        if (id != UINT32_MAX) emitLocal(id, i, deferredNext_);
+      }
+    }
+  };
+
   // The transitions one move of instance `i` gives, in binding order. `next` may be changed
   // temporarily (buffers) but is left as it was.
   auto emitMove = [&](int i, const LocalMove& m, Config& next) {
@@ -292,6 +370,10 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
         break;
       }
       case MoveKind::Event: {
+        if (m.deferred != LocalMove::Deferred::No) {
+          emitDeferred(i, m, next);
+          break;
+        }
         const auto* bindings = bindingsOf(i, m);
         if (!bindings || bindings->empty()) {  // unconnected: the machine does it alone
           emitLocal(check::kTau, i, next);
@@ -310,10 +392,18 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
             case Binding::Kind::Sync: {
               if (b.peer <= i && b.peer != i) break;  // each pair once, from the lower instance
               for (const Pending& q : moves(b.peer)) {
-                if (q.move.kind != MoveKind::Event || q.move.out == m.out || q.move.value != m.value) continue;
+                if (q.move.kind != MoveKind::Event || q.move.out == m.out) continue;
+                const bool peerDeferred = q.move.deferred != LocalMove::Deferred::No;
+                if (!peerDeferred && q.move.value != m.value) continue;
                 if (s_->defs[q.move.def]->events[q.move.index].name != b.peerEvent) continue;
                 combined_ = next;
-                merge(combined_, q.next, b.peer);
+                if (peerDeferred) {  // the peer takes this output's value
+                  deferredNext_ = q.next;
+                  if (!stepper_.completeInput(deferredNext_, b.peer, q.move, m.value)) continue;
+                  merge(combined_, deferredNext_, b.peer);
+                } else {
+                  merge(combined_, q.next, b.peer);
+                }
                 emit(check::kTau, combined_);
               }
               break;

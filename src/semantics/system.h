@@ -51,6 +51,13 @@ class RoboChartSystem : public check::TransitionSystem {
   // value the domain cannot hold): a check that met one must report `error`, not a verdict.
   virtual const std::optional<std::string>& runtimeError() const = 0;
 
+  // Replay in the concrete domain (`robochart conform`): inputs of types without an
+  // enumerable carrier (real, int, nat) cannot all be offered, so until the next call the
+  // successors include such a visible input only with the value that `event` (a full event
+  // name, e.g. `pkg::Stm::odometer.in.0.37`) spells. An empty name offers none of them;
+  // internal inputs (from buffers and synchronising outputs) are always followed.
+  virtual void setReplayEvent(std::string_view event) = 0;
+
   // The element this system is the semantics of, and its RoboTool name (`pkg::Stm`).
   virtual const ast::Decl& element() const = 0;
   virtual const std::string& elementName() const = 0;

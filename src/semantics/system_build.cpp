@@ -418,6 +418,14 @@ class Builder {
     for (auto& c : s_->channels) {
       std::uint64_t count = c.directional ? 2 : 1;
       c.radix.clear();
+      c.dynamic = false;
+      if (inst_.domain().kind() == DomainKind::Concrete)
+        for (const sema::Type* t : c.components) c.dynamic = c.dynamic || !inst_.domain().carrier(t, nullptr);
+      if (c.dynamic) {
+        c.base = static_cast<std::uint32_t>(next);
+        c.count = 0;
+        continue;
+      }
       for (const sema::Type* t : c.components) {
         std::string err;
         const auto* values = inst_.domain().carrier(t, &err);

@@ -22,6 +22,9 @@ struct Channel {
   std::vector<std::size_t> radix;          // carrier size per component
   std::uint32_t base = 0;                  // first event id
   std::uint32_t count = 0;
+  // Concrete domain: some component has no enumerable carrier, so the channel's events get
+  // ids as they occur (System::eventId), not a block of `count` ids from `base`.
+  bool dynamic = false;
 };
 
 struct Binding {

@@ -6,6 +6,9 @@
 // Strings are sequences of character codes marked with `i = 1` (see value.h).
 #include "semantics/value.h"
 
+#include <charconv>
+#include <cstdlib>
+
 #include <algorithm>
 #include <cstring>
 #include <functional>
@@ -179,6 +182,96 @@ std::string enumLiteralEventName(const ast::Decl* enumDecl, std::int64_t index, 
   auto it = model.qualifiedName.find(enumDecl);
   std::string enumName = it != model.qualifiedName.end() ? it->second : enumDecl->name.text;
   return mangleQualifiedName(enumName) + "_" + e->literals[static_cast<size_t>(index)]->name.text;
+}
+
+namespace {
+
+std::optional<std::int64_t> parseInteger(std::string_view text) {
+  std::int64_t n = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return n;
+}
+
+// Splits "(a, b, (c, d))" into its top-level parts.
+std::optional<std::vector<std::string_view>> tupleParts(std::string_view text) {
+  if (text.size() < 2 || text.front() != '(' || text.back() != ')') return std::nullopt;
+  std::vector<std::string_view> parts;
+  int depth = 0;
+  std::size_t start = 1;
+  for (std::size_t k = 1; k + 1 < text.size(); ++k) {
+    char ch = text[k];
+    if (ch == '(') ++depth;
+    if (ch == ')') --depth;
+    if (ch == ',' && depth == 0) {
+      parts.push_back(text.substr(start, k - start));
+      start = k + 1;
+    }
+  }
+  parts.push_back(text.substr(start, text.size() - 1 - start));
+  for (auto& part : parts)
+    while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
+  return parts;
+}
+
+}  // namespace
+
+std::optional<Value> parseEventValue(std::string_view text, const sema::Type* type, const sema::Model& model,
+                                     bool concreteReals) {
+  if (!type) return std::nullopt;
+  switch (type->kind) {
+    case sema::TypeKind::Boolean:
+      if (text == "true") return Value::boolean(true);
+      if (text == "false") return Value::boolean(false);
+      return std::nullopt;
+    case sema::TypeKind::Nat:
+    case sema::TypeKind::Int: {
+      auto n = parseInteger(text);
+      if (!n || (type->kind == sema::TypeKind::Nat && *n < 0)) return std::nullopt;
+      return Value::integer(*n);
+    }
+    case sema::TypeKind::Real: {
+      if (!concreteReals) {
+        auto n = parseInteger(text);
+        return n ? std::optional<Value>(Value::integer(*n)) : std::nullopt;
+      }
+      std::string copy(text);
+      char* end = nullptr;
+      double d = std::strtod(copy.c_str(), &end);
+      if (copy.empty() || end != copy.c_str() + copy.size()) return std::nullopt;
+      return Value::real(d);
+    }
+    case sema::TypeKind::Enum: {
+      const auto* e = ast::as<ast::EnumDecl>(type->decl);
+      if (!e) return std::nullopt;
+      for (std::size_t k = 0; k < e->literals.size(); ++k)
+        if (enumLiteralEventName(type->decl, static_cast<std::int64_t>(k), model) == text)
+          return Value::enumLiteral(type->decl, static_cast<std::int64_t>(k));
+      return std::nullopt;
+    }
+    case sema::TypeKind::Given: {
+      auto n = parseInteger(text);
+      if (!n || *n < 0) return std::nullopt;
+      Value v;
+      v.kind = ValueKind::Given;
+      v.decl = type->decl;
+      v.i = *n;
+      return v;
+    }
+    case sema::TypeKind::Product: {
+      auto parts = tupleParts(text);
+      if (!parts || parts->size() != type->args.size()) return std::nullopt;
+      std::vector<Value> elems;
+      for (std::size_t k = 0; k < parts->size(); ++k) {
+        auto v = parseEventValue((*parts)[k], type->args[k], model, concreteReals);
+        if (!v) return std::nullopt;
+        elems.push_back(std::move(*v));
+      }
+      return Value::tuple(std::move(elems));
+    }
+    default:
+      return std::nullopt;
+  }
 }
 
 std::string toEventString(const Value& v, const sema::Model& model) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -69,6 +70,11 @@ std::size_t hashValue(const Value& v);
 // sequences; records as value.cpp documents. Enumeration and record names come from
 // `model.qualifiedName`.
 std::string toEventString(const Value& v, const sema::Model& model);
+// The inverse of toEventString for a value of `type` (bool, nat, int, real, enumerations, given
+// types, and tuples of those): the value a recorded trace spells `text`, or nullopt when `text`
+// is not such a value. `concreteReals`: a `real` reads as a double (else as an integer).
+std::optional<Value> parseEventValue(std::string_view text, const sema::Type* type, const sema::Model& model,
+                                     bool concreteReals);
 // `Pkg_Enum_Lit` for literal `index` of `enumDecl` (also the CSP name of the literal).
 std::string enumLiteralEventName(const ast::Decl* enumDecl, std::int64_t index, const sema::Model& model);
 

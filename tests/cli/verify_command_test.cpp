@@ -164,13 +164,13 @@ TEST(VerifyCommand, JsonHasEveryFieldOfDecisions6) {
 TEST(VerifyCommand, RefinementAndCspProcessesAreChecked) {
   TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
   auto j = verifyJson(p.path());
-  // The assert lines of csp blocks are still unsupported.
-  for (const char* name : {"spec#1", "spec#2"}) {
-    const auto* a = findAssertion(j, name);
-    ASSERT_NE(a, nullptr) << name;
-    EXPECT_EQ((*a)["verdict"], "unsupported") << name;
-    EXPECT_NE((*a)["message"].get<std::string>().find("part 2"), std::string::npos) << (*a)["message"];
-  }
+  // The assert lines of csp blocks run: `spec = STOP` deadlocks, and refines itself.
+  const auto* spec1 = findAssertion(j, "spec#1");
+  const auto* spec2 = findAssertion(j, "spec#2");
+  ASSERT_NE(spec1, nullptr);
+  ASSERT_NE(spec2, nullptr);
+  EXPECT_EQ((*spec1)["verdict"], "fails") << spec1->dump(2);
+  EXPECT_EQ((*spec2)["verdict"], "holds") << spec2->dump(2);
   // Loop never terminates, Ends does: Loop does not refine Ends (it keeps offering e).
   const auto* x1 = findAssertion(j, "X1");
   ASSERT_NE(x1, nullptr);
@@ -222,9 +222,9 @@ TEST(VerifyCommand, TextReportHasOneAlignedLinePerAssertionAndASummary) {
   EXPECT_EQ(r.status, 1) << r.output;
   // Names padded to the longest ("spec#1"), then the verdict, then (N states, S s).
   EXPECT_NE(r.output.find("X1      fails        ("), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("spec#2  unsupported  ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("spec#2  holds        ("), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("verify: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("2 unsupported"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 unsupported"), std::string::npos) << r.output;
 }
 
 // --- verdicts (need the semantics engine) ---------------------------------------------------

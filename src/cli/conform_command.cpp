@@ -1,0 +1,145 @@
+// `robochart conform PATH... --target NAME --trace FILE [--types native|exact]`: is a recorded
+// trace (one event per line, decisions.md §8) a trace of the element's timed semantics? Native
+// traces are replayed with concrete values (unbounded integers, doubles); `--types exact`
+// traces, from code generated with the checker's bounded types, against the finite system.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/verify_build.h"
+#include "cli/verify_project.h"
+#include "cli/verify_report.h"
+#include "cli/verify_target.h"
+#include "semantics/replay.h"
+
+namespace rc::cli {
+
+namespace {
+
+struct ConformOptions {
+  std::vector<std::string> paths;
+  std::string target;
+  std::string traceFile;
+  std::string types = "native";
+  std::vector<std::string> sets;
+  std::string format = "text";
+  bool noWarnings = false;
+};
+
+int fail(const std::string& message, int status) {
+  fmt::print(stderr, "robochart conform: error: {}\n", message);
+  return status;
+}
+
+struct TraceLine {
+  std::string event;
+  std::size_t line = 0;
+};
+
+// The events of a trace file: one per line, surrounding blanks ignored, empty lines skipped.
+bool readTrace(const std::string& path, std::vector<TraceLine>& out, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = path + ": cannot read the trace file";
+    return false;
+  }
+  std::string text;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    auto begin = text.find_first_not_of(" \t\r");
+    if (begin == std::string::npos) continue;
+    auto end = text.find_last_not_of(" \t\r");
+    std::string event = text.substr(begin, end - begin + 1);
+    if (event.find_first_of(" \t") != std::string::npos) {
+      error = fmt::format("{}:{}:{}: one event per line, but this line holds '{}'", path, line, begin + 1, event);
+      return false;
+    }
+    out.push_back({std::move(event), line});
+  }
+  return true;
+}
+
+int runConform(const ConformOptions& opt) {
+  if (opt.types != "native" && opt.types != "exact")
+    return fail("--types must be 'native' or 'exact', not '" + opt.types + "'", kExitUsage);
+  if (opt.format != "text" && opt.format != "json")
+    return fail("--format must be 'text' or 'json', not '" + opt.format + "'", kExitUsage);
+  std::string error;
+  auto sets = parseSetPairs(opt.sets, error);
+  if (!sets) return fail(error, kExitUsage);
+  std::vector<TraceLine> trace;
+  if (!readTrace(opt.traceFile, trace, error)) return fail(error, kExitUsage);
+  auto project = loadProjectForChecking(opt.paths, opt.format == "json", opt.noWarnings);
+  if (!project) return kExitUsage;
+  const ast::Decl* target = resolveTarget(project->model, opt.target, error);
+  if (!target) return fail(error, kExitUsage);
+
+  BuildRequest request;
+  request.element = target;
+  request.timed = true;  // recorded traces count cycles with tock
+  request.sets = *sets;
+  request.roots = rootFolders(opt.paths);
+  request.domain = opt.types == "exact" ? semantics::DomainKind::Finite : semantics::DomainKind::Concrete;
+  BuiltSystem built = buildElementSystem(*project, request);
+  if (!opt.noWarnings)
+    for (const auto& w : built.warnings) fmt::print(stderr, "{}\n", w);
+  if (!built.system) return fail(built.error, kExitModelErrors);
+
+  std::vector<std::string> events;
+  for (const auto& t : trace) events.push_back(t.event);
+  semantics::ReplayResult r = semantics::replayTrace(*built.system, events);
+  if (!r.error.empty()) return fail("cannot decide: " + r.error, kExitModelErrors);
+  const std::string values = opt.types == "exact" ? "bounded types" : "concrete values";
+
+  if (opt.format == "json") {
+    nlohmann::ordered_json j;
+    j["target"] = built.system->elementName();
+    j["types"] = opt.types;
+    j["events"] = trace.size();
+    j["conforms"] = r.conforms;
+    j["accepted"] = r.accepted;
+    if (!r.conforms) {
+      j["rejected"] = {{"event", r.rejected}, {"line", trace[r.accepted].line}};
+      j["allowed"] = r.allowed;
+      j["configuration"] = configurationJson(r.configuration);
+    }
+    std::cout << j.dump(2) << "\n";
+    return r.conforms ? kExitOk : kExitModelErrors;
+  }
+  if (r.conforms) {
+    fmt::print("conforms: the {} events of {} are a trace of {} (timed semantics, {})\n", trace.size(),
+               opt.traceFile, built.system->elementName(), values);
+    return kExitOk;
+  }
+  const TraceLine& bad = trace[r.accepted];
+  fmt::print("{}:{}: does not conform: '{}' is not allowed after the first {} event{} of the trace "
+             "({}, timed semantics, {})\n",
+             opt.traceFile, bad.line, bad.event, r.accepted, r.accepted == 1 ? "" : "s", built.system->elementName(),
+             values);
+  fmt::print("  the model allows there: {}{}\n", r.allowed.empty() ? "nothing" : fmt::format("{}", fmt::join(r.allowed, ", ")),
+             r.allowedTruncated ? ", …" : "");
+  fmt::print("  configuration there{}:\n", r.statesAtEnd > 1 ? fmt::format(" (one of {} possible)", r.statesAtEnd) : "");
+  for (const auto& m : r.configuration) fmt::print("    {}\n", configurationLine(m));
+  return kExitModelErrors;
+}
+
+}  // namespace
+
+void addConformCommand(CLI::App& app, Action& run) {
+  auto opt = std::make_shared<ConformOptions>();
+  CLI::App* cmd = app.add_subcommand("conform", "Check that a recorded trace is a behaviour of the model");
+  cmd->add_option("paths", opt->paths, "model files and folders")->required();
+  cmd->add_option("--target", opt->target, "the module, controller, state machine or operation")->required();
+  cmd->add_option("--trace", opt->traceFile, "the trace file: one event per line, tock once per cycle")->required();
+  cmd->add_option("--types", opt->types,
+                  "native (default): replay with unbounded integers and doubles; exact: against the finite "
+                  "system of the checker's bounded types");
+  cmd->add_option("--set", opt->sets, "NAME=VALUE: a constant (Stm::c=2) or, with --types exact, a type bound");
+  cmd->add_option("--format", opt->format, "text (default) or json");
+  cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
+  cmd->callback([opt, &run] { run = [opt] { return runConform(*opt); }; });
+}
+
+}  // namespace rc::cli

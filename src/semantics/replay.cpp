@@ -1,0 +1,93 @@
+#include "semantics/replay.h"
+
+#include <algorithm>
+#include <set>
+#include <string_view>
+#include <unordered_set>
+
+namespace rc::semantics {
+
+namespace {
+
+using StateSet = std::unordered_set<std::string>;
+
+// Adds every state reachable from `states` by τ (the states themselves included).
+bool closeUnderTau(RoboChartSystem& system, StateSet& states, std::size_t limit, std::string& error) {
+  std::vector<std::string> todo(states.begin(), states.end());
+  system.setReplayEvent("");
+  while (!todo.empty()) {
+    std::string s = std::move(todo.back());
+    todo.pop_back();
+    system.forEachSuccessor(s, [&](check::Label label, std::string_view next) {
+      if (label != check::kTau) return;
+      auto [it, added] = states.emplace(next);
+      if (added) todo.push_back(*it);
+    });
+    if (states.size() > limit) {
+      error = "more than " + std::to_string(limit) + " states after one event: the model is too nondeterministic to replay";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool isTick(const std::string& e) { return e == "tick" || e == "✓"; }
+
+}  // namespace
+
+ReplayResult replayTrace(RoboChartSystem& system, const std::vector<std::string>& trace, const ReplayOptions& options) {
+  ReplayResult result;
+  StateSet current;
+  std::string initial;
+  system.initialState(initial);
+  current.insert(initial);
+  if (!closeUnderTau(system, current, options.maxStates, result.error)) return result;
+  for (const std::string& event : trace) {
+    if (system.runtimeError()) break;
+    StateSet next;
+    system.setReplayEvent(event);
+    for (const std::string& s : current)
+      system.forEachSuccessor(s, [&](check::Label label, std::string_view target) {
+        if (label == check::kTau) return;
+        const bool match = label == check::kTick ? isTick(event) : system.eventName(label) == event;
+        if (match) next.emplace(target);
+      });
+    if (next.empty()) {
+      result.rejected = event;
+      break;
+    }
+    current = std::move(next);
+    if (!closeUnderTau(system, current, options.maxStates, result.error)) return result;
+    ++result.accepted;
+  }
+  if (const auto& runtime = system.runtimeError()) {
+    result.error = *runtime;
+    return result;
+  }
+  result.conforms = result.rejected.empty();
+  result.statesAtEnd = current.size();
+  // What the model allows where the trace stopped (inputs of infinite types are not listed:
+  // they are offered for every value).
+  std::set<std::string> allowed;
+  system.setReplayEvent("");
+  for (const std::string& s : current)
+    system.forEachSuccessor(s, [&](check::Label label, std::string_view) {
+      if (label == check::kTau) return;
+      allowed.insert(label == check::kTick ? std::string("✓") : std::string(system.eventName(label)));
+    });
+  for (const auto& a : allowed) {
+    if (result.allowed.size() == 50) {
+      result.allowedTruncated = true;
+      break;
+    }
+    result.allowed.push_back(a);
+  }
+  // One state to show: the smallest encoding, so the output is the same on every run.
+  if (!current.empty()) {
+    const std::string& shown = *std::min_element(current.begin(), current.end());
+    result.configuration = system.configuration(shown);
+  }
+  return result;
+}
+
+}  // namespace rc::semantics

@@ -1,0 +1,37 @@
+// Replaying a recorded trace on a system (`robochart conform`, decisions.md §8): is the trace
+// one of the system's traces? The set of states the system can be in after each event (its
+// τ-closure included) is followed event by event; the first event no state allows ends the
+// replay, with the longest prefix that is a trace and the configurations at that point.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "semantics/system.h"
+
+namespace rc::semantics {
+
+struct ReplayOptions {
+  // A bound on the states followed at once (τ-closures of a nondeterministic model can grow);
+  // replay stops with an error beyond it.
+  std::size_t maxStates = 1'000'000;
+};
+
+struct ReplayResult {
+  bool conforms = false;
+  std::size_t accepted = 0;         // how many events of the trace were replayed
+  std::string rejected;             // the first event not allowed (empty when conforming)
+  std::vector<std::string> allowed; // the visible events allowed after the accepted prefix (sorted, at most 50)
+  bool allowedTruncated = false;
+  // The configuration of one state the system can be in after the accepted prefix.
+  std::vector<MachineConfiguration> configuration;
+  std::size_t statesAtEnd = 0;      // how many states the system can be in there
+  std::string error;                // replay could not decide (an evaluation error, the bound)
+};
+
+// `trace` holds full event names (`pkg::Mod::e.in.1`, `tock`); ✓ may be written `tick`.
+ReplayResult replayTrace(RoboChartSystem& system, const std::vector<std::string>& trace,
+                         const ReplayOptions& options = {});
+
+}  // namespace rc::semantics

@@ -1,0 +1,162 @@
+// `robochart conform`: recorded traces replayed on the timed semantics, with bounded types
+// (--types exact) and with concrete values (unbounded integers and doubles) — including values
+// passed between machines over synchronous and asynchronous connections, which only the
+// concrete replay can follow beyond the checker's bounds. Every verdict is derived by hand.
+#include <gtest/gtest.h>
+
+#include "cli/cli_test_support.h"
+
+namespace {
+
+using namespace rc::testing;
+
+// Count: waits for `go?n`, then outputs `out!(n + 1)` and goes back. Relay (controller C): A
+// receives `inp?x` from outside and sends `mid!(x * 10)` to B over a synchronous connection;
+// B adds 1 and sends `res` out. Buffered (module M): the same over an asynchronous connection
+// from the platform.
+const char* kModel = R"(package p
+interface I { event go : int event out : int }
+stm Count {
+  uses I
+  var n : int
+  initial i0
+  state Wait { }
+  state Send { entry out!(n + 1) }
+  transition t0 { from i0 to Wait }
+  transition t1 { from Wait to Send trigger go ? n }
+  transition t2 { from Send to Wait }
+}
+interface AI { event inp : int event mid : int }
+interface BI { event mid : int event res : int }
+stm A {
+  uses AI
+  var x : int
+  initial i0
+  state S { }
+  transition t0 { from i0 to S }
+  transition t1 { from S to S trigger inp ? x action mid!(x * 10) }
+}
+stm B {
+  uses BI
+  var y : int
+  initial i0
+  state S { }
+  transition t0 { from i0 to S }
+  transition t1 { from S to S trigger mid ? y action res!(y + 1) }
+}
+controller C {
+  uses AI
+  uses BI
+  sref a = A
+  sref b = B
+  connection C on inp to a on inp
+  connection a on mid to b on mid
+  connection b on res to C on res
+}
+interface PI { event inp : int event res : int }
+robotic platform P { uses PI }
+module M {
+  rref rp = P
+  cref c = C
+  connection rp on inp to c on inp ( _async )
+  connection c on res to rp on res ( _async )
+}
+)";
+
+struct Run {
+  int status;
+  std::string output;
+};
+
+Run conform(const std::string& target, const std::string& trace, const std::string& extra = "") {
+  TempProject p(Files{{"m.rct", kModel}, {"t.trace", trace}}, "rc-conform");
+  auto r = runRobochart("conform " + p.path() + "/m.rct --no-warnings --target " + target + " --trace " + p.path() +
+                        "/t.trace " + extra);
+  return {r.status, r.output};
+}
+
+TEST(Conform, ExactTraceOfAMachineConforms) {
+  auto r = conform("p::Count", "p::Count::go.in.1\np::Count::out.out.2\ntock\ntock\n", "--types exact");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("conforms: the 4 events"), std::string::npos) << r.output;
+}
+
+TEST(Conform, WrongValueIsRejectedWithLineAllowedEventsAndConfiguration) {
+  // go.in.1 must be answered by out.out.2, not 3 (time may pass before an output: it waits for
+  // the environment — so only the value is wrong).
+  auto r = conform("p::Count", "tock\np::Count::go.in.1\n\np::Count::out.out.3\n", "--types exact");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("t.trace:4: does not conform: 'p::Count::out.out.3' is not allowed after the first 2 events"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("the model allows there: p::Count::out.out.2, tock"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("p::Count: Send (entry action of Send); n = 1"), std::string::npos) << r.output;
+}
+
+TEST(Conform, ConcreteValuesBeyondTheCheckersBounds) {
+  // In the finite domain int is {-2..2}; replayed concretely, 1000 + 1 is 1001.
+  auto exact = conform("p::Count", "p::Count::go.in.1000\n", "--types exact");
+  EXPECT_EQ(exact.status, 1) << exact.output;
+  auto native = conform("p::Count", "p::Count::go.in.1000\np::Count::out.out.1001\ntock\n");
+  EXPECT_EQ(native.status, 0) << native.output;
+  auto wrong = conform("p::Count", "p::Count::go.in.1000\np::Count::out.out.1000\n");
+  EXPECT_EQ(wrong.status, 1) << wrong.output;
+  EXPECT_NE(wrong.output.find("the model allows there: p::Count::out.out.1001, tock"), std::string::npos) << wrong.output;
+}
+
+TEST(Conform, ValuesFlowOverSynchronousAndAsynchronousConnections) {
+  // Controller: the synchronous mid carries 70 from A to B; B answers 71.
+  EXPECT_EQ(conform("p::C", "p::C::inp.in.7\np::C::res.out.71\ntock\n").status, 0);
+  auto c = conform("p::C", "p::C::inp.in.7\np::C::res.out.8\n");
+  EXPECT_EQ(c.status, 1) << c.output;
+  // Module: the platform's input waits in a buffer before A takes it; the same answer.
+  auto m = conform("p::M", "p::M::inp.in.-3\np::M::res.out.-29\ntock\np::M::inp.in.5\np::M::res.out.51\n");
+  EXPECT_EQ(m.status, 0) << m.output;
+  EXPECT_EQ(conform("p::M", "p::M::inp.in.5\np::M::res.out.50\n").status, 1);
+}
+
+TEST(Conform, ExplorationRobotWithRealOdometerReadings) {
+  // An obstacle on the left: the odometer reads 0.37 (a double, not a bounded integer), then the
+  // robot turns right (ChangeDirection with an obstacle that is not on the right) — not left.
+  const std::string robot = std::string(RC_SOURCE_DIR) + "/examples/exploration-robot";
+  const std::string prefix = "ExplorationRobot::VCModule::";
+  const std::string trace = prefix + "MoveForwardCall\ntock\n" + prefix + "obstacle.in.ExplorationRobot_Loc_left\n" +
+                            prefix + "odometer.in.0.37\n";
+  TempProject p(Files{{"right.trace", trace + prefix + "TurnRightCall\ntock\n"},
+                      {"left.trace", trace + prefix + "TurnLeftCall\n"}},
+                "rc-conform");
+  const std::string args = "conform " + robot + " --no-warnings --target VCModule --set Movement::turningPeriod=2 --trace ";
+  auto right = runRobochart(args + p.path() + "/right.trace");
+  EXPECT_EQ(right.status, 0) << right.output;
+  auto left = runRobochart(args + p.path() + "/left.trace");
+  EXPECT_EQ(left.status, 1) << left.output;
+  EXPECT_NE(left.output.find("d0 = 0.37"), std::string::npos) << left.output;
+  EXPECT_NE(left.output.find("Searching::Avoiding"), std::string::npos) << left.output;
+}
+
+TEST(Conform, JsonNamesTheRejectedEventAndItsLine) {
+  auto r = conform("p::Count", "p::Count::go.in.4\ntock\nbogus\n", "--format json 2>/dev/null");
+  EXPECT_EQ(r.status, 1);
+  auto j = nlohmann::json::parse(r.output, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r.output;
+  EXPECT_FALSE(j["conforms"].get<bool>());
+  // go.in.4, then tock (the output out.5 may wait), then an event the model does not have.
+  EXPECT_EQ(j["accepted"], 2);
+  EXPECT_EQ(j["rejected"]["event"], "bogus");
+  EXPECT_EQ(j["rejected"]["line"], 3);
+  EXPECT_EQ(j["allowed"], nlohmann::json::array({"p::Count::out.out.5", "tock"}));
+}
+
+TEST(Conform, UsageErrorsExitTwo) {
+  EXPECT_EQ(runRobochart("conform").status, 2);
+  auto missing = conform("p::Count", "", "--trace /no/such/file.trace");
+  EXPECT_EQ(missing.status, 2) << missing.output;
+  auto twoOnALine = conform("p::Count", "tock tock\n");
+  EXPECT_EQ(twoOnALine.status, 2) << twoOnALine.output;
+  EXPECT_NE(twoOnALine.output.find("t.trace:1:1: one event per line"), std::string::npos) << twoOnALine.output;
+  auto badTarget = conform("p::Nope", "tock\n");
+  EXPECT_EQ(badTarget.status, 2) << badTarget.output;
+  EXPECT_EQ(conform("p::Count", "tock\n", "--types fast").status, 2);
+}
+
+}  // namespace
