@@ -39,7 +39,38 @@ namespace {
 
 // A field of an event name as a CSP value: numbers and booleans as such, anything else (`in`,
 // `Pkg_Enum_Lit`, `(1, 2)`) as a name whose text prints back to the same spelling.
+csp::Value fieldValue(const std::string& text);
+
+// The comma-separated items of `(…)`, `<…>` or `{…}` (text without the brackets), split at the
+// top level only.
+std::vector<csp::Value> itemsOf(const std::string& inner) {
+  std::vector<csp::Value> items;
+  if (inner.empty()) return items;
+  int depth = 0;
+  std::string current;
+  for (char ch : inner) {
+    if (ch == '(' || ch == '<' || ch == '{') ++depth;
+    if (ch == ')' || ch == '>' || ch == '}') --depth;
+    if (ch == ',' && depth == 0) {
+      items.push_back(fieldValue(current));
+      current.clear();
+    } else if (!(ch == ' ' && current.empty())) {
+      current += ch;
+    }
+  }
+  items.push_back(fieldValue(current));
+  return items;
+}
+
+// Tuples, sequences and sets as values, so that `c!(1, 0)` and `{| c.(1, 0) |}` in a csp block
+// meet the model's `c.(1, 0)` (AlphaAlgorithm's `receive : ID * ID`).
 csp::Value fieldValue(const std::string& text) {
+  if (text.size() >= 2) {
+    const std::string inner = text.substr(1, text.size() - 2);
+    if (text.front() == '(' && text.back() == ')') return csp::Value::tuple(itemsOf(inner));
+    if (text.front() == '<' && text.back() == '>') return csp::Value::seq(itemsOf(inner));
+    if (text.front() == '{' && text.back() == '}') return csp::Value::set(itemsOf(inner));
+  }
   if (text == "true") return csp::Value::boolean(true);
   if (text == "false") return csp::Value::boolean(false);
   bool numeric = !text.empty();

@@ -30,6 +30,16 @@ const Expr* unparen(const Expr* e) {
   return e;
 }
 
+// Does `e` name the declaration `d` anywhere (let bodies included)?
+bool mentions(const Expr& e, const Decl* d, const sema::Model& model) {
+  if (e.kind == ExprKind::NameRef && model.target(e.name) == d) return true;
+  for (const auto& op : e.ops)
+    if (op && mentions(*op, d, model)) return true;
+  for (const auto& lb : e.lets)
+    if (lb.value && mentions(*lb.value, d, model)) return true;
+  return false;
+}
+
 bool isClockRead(const Expr* e) {
   e = unparen(e);
   return e && (e->kind == ExprKind::Since || e->kind == ExprKind::SinceEntry);
@@ -213,6 +223,10 @@ class Compiler {
     }
     t.condition = td.condition.get();
     t.conditionElse = td.conditionElse;
+    if (t.condition && t.inputVar) {
+      const Decl* input = ctx_.model.target(*t.inputVar);
+      t.conditionReadsInput = input && mentions(*t.condition, input, ctx_.model);
+    }
     if (t.condition) {
       noteClockUses(t.condition);
       if (eval_.mentionsClock(*t.condition)) {

@@ -42,6 +42,10 @@ struct Transition {
   const ast::Expr* condition = nullptr;      // null: true
   bool conditionElse = false;
   bool clockCondition = false;               // condition mentions since/sinceEntry
+  // The condition reads the trigger's input variable (`receive?x` with `x[1] == id`): it is a
+  // predicate on the received value — only values that satisfy it are accepted (RoboTool's
+  // `e?x:{x | x <- T, cond}`; the corpus test AlphaAlgorithm b1 depends on it).
+  bool conditionReadsInput = false;
   std::vector<int> resets;                   // clock indices
   const ast::Expr* deadline = nullptr;
   int action = kNone;                        // code block start

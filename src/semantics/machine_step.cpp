@@ -215,6 +215,10 @@ bool MachineStepper::completeInput(Config& next, int instance, const LocalMove& 
     case LocalMove::Deferred::Trigger: {
       const Transition& t = def.transitions[move.site];
       if (t.inputVar && !assignName(next, instance, *t.inputVar, value)) return false;
+      if (t.conditionReadsInput && !(t.clockCondition && !setup_.timed)) {
+        Value holds;
+        if (!eval(next, instance, *t.condition, holds) || !holds.isTrue()) return false;
+      }
       fire(next, instance, move.site);
       return true;
     }
@@ -592,6 +596,8 @@ bool MachineStepper::enabledConst(const Config& c, int instance, const Frame& f,
     return true;
   }
   if (!t.condition) return true;
+  // A predicate on the received value: checked per value when the input is offered.
+  if (t.conditionReadsInput) return true;
   // Untimed: a condition on clocks is weakened to true (semantics.md §6.6; clocks0 expects the
   // machine to stay deadlock-free, which only the weakening gives).
   if (t.clockCondition && !setup_.timed) return true;
@@ -640,6 +646,10 @@ void MachineStepper::offerTransition(const Config& c, int instance, int transiti
     Config& next = nextScratch.config();
     if (readBeforeReset) next.clockReadBeforeReset = true;
     if (input && t.inputVar && !assignName(next, instance, *t.inputVar, *input)) return;
+    if (t.conditionReadsInput && !(t.clockCondition && !setup_.timed)) {
+      Value holds;
+      if (!eval(next, instance, *t.condition, holds) || !holds.isTrue()) return;
+    }
     fire(next, instance, transition);
     sink(move, next);
   };

@@ -7,53 +7,16 @@
 // ReachabilityFindsTheFinalState, NotReachableFailsWithTheWitnessAsCounterExample,
 // MaxStatesStopsWithError, TimedOnlyAssertionHasOneResult.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 
-#include "cli/run_command.h"
+#include "cli/cli_test_support.h"
 
 namespace fs = std::filesystem;
-using rc::testing::runRobochart;
 
 namespace {
 
-using Files = std::vector<std::pair<std::string, std::string>>;
-
-struct TempProject {
-  fs::path dir;
-  explicit TempProject(const Files& files) {
-    dir = fs::temp_directory_path() / ("rc-verify-" + std::to_string(::getpid()) + "-" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    for (auto& [name, text] : files) std::ofstream(dir / name) << text;
-  }
-  ~TempProject() { fs::remove_all(dir); }
-  std::string path() const { return dir.string(); }
-};
-
-// Stdout only, stderr dropped (the shared helper's order of redirections merges them).
-rc::testing::CommandResult runStdout(const std::string& args) {
-  return runRobochart(args + " 2>/dev/null; exit_status=$?; exit $exit_status");
-}
-
-nlohmann::json verifyJson(const std::string& args, int* status = nullptr) {
-  auto r = runStdout("verify --format json " + args);
-  if (status) *status = r.status;
-  auto j = nlohmann::json::parse(r.output, nullptr, false);
-  EXPECT_FALSE(j.is_discarded()) << "not JSON:\n" << r.output;
-  return j;
-}
-
-const nlohmann::json* findAssertion(const nlohmann::json& report, const std::string& name) {
-  if (!report.contains("assertions")) return nullptr;
-  for (const auto& a : report["assertions"])
-    if (a["name"] == name) return &a;
-  return nullptr;
-}
+using namespace rc::testing;
 
 // Two small machines: Loop (one state, a triggered self-transition: deadlock-free, never
 // terminates) and Ends (reaches a final state on e: terminates).
@@ -371,10 +334,6 @@ untimed assertion B : S refines Wrong in the traces model
 
 // --- the case study's R1 can fail ------------------------------------------------------------
 
-std::string readSource(const std::string& relative) {
-  std::ifstream in(fs::path(RC_SOURCE_DIR) / relative);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 TEST(VerifyCaseStudy, R1HoldsAndCatchesALateStop) {
   const std::string model = readSource("examples/exploration-robot/exploration-robot.rct");

@@ -3,40 +3,12 @@
 // the `:[…]` properties with their model suffixes, `not`, `:[has trace]`, model references, and
 // the diagnostics of a bad assert. Every verdict and counter-example is derived by hand.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
-
-#include "cli/run_command.h"
-
-namespace fs = std::filesystem;
-using rc::testing::runRobochart;
+#include "cli/cli_test_support.h"
 
 namespace {
 
-using Files = std::vector<std::pair<std::string, std::string>>;
-
-struct TempProject {
-  fs::path dir;
-  explicit TempProject(const Files& files) {
-    dir = fs::temp_directory_path() / ("rc-csp-assert-" + std::to_string(::getpid()) + "-" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    for (auto& [name, text] : files) std::ofstream(dir / name) << text;
-  }
-  ~TempProject() { fs::remove_all(dir); }
-  std::string path() const { return dir.string(); }
-};
-
-nlohmann::json verifyJson(const std::string& args) {
-  auto r = runRobochart("verify --format json " + args + " 2>/dev/null; exit_status=$?; exit $exit_status");
-  auto j = nlohmann::json::parse(r.output, nullptr, false);
-  EXPECT_FALSE(j.is_discarded()) << "not JSON:\n" << r.output;
-  return j;
-}
+using namespace rc::testing;
 
 const nlohmann::json& entry(const nlohmann::json& report, const std::string& name) {
   static const nlohmann::json missing = nlohmann::json::object({{"verdict", "missing"}, {"message", ""}});
@@ -270,6 +242,43 @@ csp-end
   EXPECT_NE(r.output.find("B#1"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("fails"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("trace: <a, b>"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+// An event of a product type is `c.(1, 0)` in the model and in csp blocks alike: written with
+// `!(x, y)`, `.(x, y)` or inside `{| … |}` (AlphaAlgorithm's `receive : ID * ID`).
+TEST(VerifyCspAssert, TupleValuedEventsMeetTheModel) {
+  const char* model = R"(package p
+stm T {
+  event r : int * int
+  initial i
+  state s0 {}
+  transition t0 { from i to s0 }
+  transition t1 { from s0 to s0 action r!(| 1, 0 |) }
+}
+)";
+  const char* asserts = R"(import p::*
+untimed csp B csp-begin
+Bang = p::T::r.out!(1, 0) -> Bang
+Dot = p::T::r.out.(1, 0) -> Dot
+Other = p::T::r.out!(0, 1) -> Other
+assert Bang [T= p::T::O__(0)
+assert Dot [FD= p::T::O__(0)
+assert Other [T= p::T::O__(0)
+assert p::T::O__(0) [T= Bang
+assert member(p::T::r.out.(1, 0), {| p::T::r |}) & STOP [T= p::T::O__(0) \ {| p::T::r |}
+csp-end
+)";
+  TempProject p(Files{{"m.rct", model}, {"m.assertions", asserts}}, "rc-csp-assert");
+  auto j = verifyJson(p.path());
+  EXPECT_EQ(entry(j, "B#1")["verdict"], "holds") << entry(j, "B#1").dump(2);
+  EXPECT_EQ(entry(j, "B#2")["verdict"], "holds") << entry(j, "B#2").dump(2);
+  EXPECT_EQ(entry(j, "B#3")["verdict"], "fails") << entry(j, "B#3").dump(2);
+  EXPECT_EQ(entry(j, "B#4")["verdict"], "holds") << entry(j, "B#4").dump(2);
+  EXPECT_EQ(entry(j, "B#5")["verdict"], "holds") << entry(j, "B#5").dump(2);
 }
 
 }  // namespace

@@ -45,6 +45,37 @@ stm S {
   EXPECT_FALSE(t.count("P::S::o.out.0"));
 }
 
+// A condition that reads the trigger's input variable restricts the values accepted (RoboTool
+// puts it in the input's set comprehension); one that does not is evaluated before the input.
+TEST(Machine, ConditionOnTheReceivedValueRestrictsTheInput) {
+  auto b = build(R"(package P
+stm S {
+  event e : nat
+  event o : nat
+  var x : nat
+  initial i
+  state s0 {}
+  transition t0 { from i to s0 }
+  transition t1 { from s0 to s0 trigger e?x condition x >= 1 action o!x }
+})", "P::S", false);
+  ASSERT_TRUE(b.system) << b.errors;
+  Set t = traces(*b.system, 1);
+  EXPECT_EQ(t, (Set{"", "P::S::e.in.1", "P::S::e.in.2"}));
+  // Not the old value (0, which would disable the transition) but the received one.
+  auto c = build(R"(package P
+stm S {
+  event e : nat
+  var x : nat
+  var y : nat = 0
+  initial i
+  state s0 {}
+  transition t0 { from i to s0 }
+  transition t1 { from s0 to s0 trigger e?x condition y == 0 action y = 1 }
+})", "P::S", false);
+  ASSERT_TRUE(c.system) << c.errors;
+  EXPECT_EQ(traces(*c.system, 2), (Set{"", "P::S::e.in.0", "P::S::e.in.1", "P::S::e.in.2"}));
+}
+
 TEST(Machine, SaturatingArithmeticRefusesToMove) {
   // core_nat = {0..2}: x + 1 at 2 stays 2 (semantics.md §3).
   auto b = build(R"(package P
