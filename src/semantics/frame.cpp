@@ -4,7 +4,8 @@ namespace rc::semantics {
 
 namespace {
 
-constexpr unsigned char kIdleBit = 0x80;  // in a frame's mode byte (Mode needs 3 bits)
+constexpr unsigned char kIdleBit = 0x80;   // in a frame's mode byte (Mode needs 3 bits)
+constexpr unsigned char kLatchBit = 0x40;  // the frame has a latched value (after the main thread)
 
 void putVar(std::string& out, std::uint64_t v) {
   while (v >= 0x80) {
@@ -48,13 +49,16 @@ void encodeStack(const std::vector<Frame>& stack, std::string& out) {
     // out. The bit is computed from the fields themselves, so the encoding stays canonical.
     const bool idle = f.transition == kNone && f.exiting == kNone && f.enterDepth == 0 &&
                       f.main.pc == kNoPc && f.main.wait == 0;
-    out.push_back(static_cast<char>(static_cast<unsigned char>(f.mode) | (idle ? kIdleBit : 0)));
+    const bool latched = !idle && f.latched.has_value();
+    out.push_back(static_cast<char>(static_cast<unsigned char>(f.mode) | (idle ? kIdleBit : 0) |
+                                    (latched ? kLatchBit : 0)));
     if (!idle) {
       putInt(out, f.transition);
       putInt(out, f.exiting);
       putVar(out, f.enterDepth);
       putInt(out, f.main.pc);
       putVar(out, f.main.wait);
+      if (latched) encodeValue(*f.latched, out);
     }
     for (const Thread& t : f.during) {
       putInt(out, t.pc);
@@ -70,6 +74,10 @@ void encodeStack(const std::vector<Frame>& stack, std::string& out) {
 
 void encodeTail(const Config& c, const Layout& layout, std::string& out) {
   for (const Value& v : c.shared) encodeValue(v, out);
+  for (const auto& copy : c.copies) {
+    encodeValue(copy.value, out);
+    out.push_back(static_cast<char>((copy.unpublished ? 1 : 0) | (copy.stale ? 2 : 0)));
+  }
   for (std::size_t i = 0; i < c.buffers.size(); ++i) {
     const auto& b = c.buffers[i];
     out.push_back(b ? 1 : 0);
@@ -104,7 +112,8 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c,
       f.leaf = static_cast<int>(getInt(in));
       auto modeByte = static_cast<unsigned char>(in.front());
       in.remove_prefix(1);
-      f.mode = static_cast<Mode>(modeByte & ~kIdleBit);
+      f.mode = static_cast<Mode>(modeByte & ~(kIdleBit | kLatchBit));
+      f.latched.reset();
       if (modeByte & kIdleBit) {
         f.transition = kNone;
         f.exiting = kNone;
@@ -116,6 +125,11 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c,
         f.enterDepth = static_cast<int>(getVar(in));
         f.main.pc = static_cast<int>(getInt(in));
         f.main.wait = static_cast<std::int64_t>(getVar(in));
+        if (modeByte & kLatchBit) {
+          // Typed by the expression of the instruction the main thread waits at.
+          const Instr& at = def.code[f.main.pc];
+          f.latched = decodeValue(layout.model->typeOf(*at.expr), in, layout.concreteReals, *layout.model);
+        }
       }
       f.during.resize(def.hasDuring ? def.maxDepth : 0);
       for (Thread& t : f.during) {
@@ -140,6 +154,15 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c,
   c.shared.resize(layout.sharedTypes.size());
   for (std::size_t i = 0; i < c.shared.size(); ++i)
     c.shared[i] = decodeValue(layout.sharedTypes[i], in, layout.concreteReals, *layout.model);
+  c.copies.resize(layout.copies.size());
+  for (std::size_t k = 0; k < c.copies.size(); ++k) {
+    auto& copy = c.copies[k];
+    copy.value = decodeValue(layout.sharedTypes[layout.copies[k].first], in, layout.concreteReals, *layout.model);
+    auto flags = static_cast<unsigned char>(in.front());
+    in.remove_prefix(1);
+    copy.unpublished = flags & 1;
+    copy.stale = flags & 2;
+  }
   c.buffers.resize(layout.bufferTypes.size());
   for (std::size_t i = 0; i < c.buffers.size(); ++i) {
     bool full = !in.empty() && in.front() != 0;

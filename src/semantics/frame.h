@@ -41,6 +41,11 @@ struct Frame {
   int enterDepth = 0;      // Entering: depth of the first node entered by this transition
   int caller = -1;         // an operation frame: the during thread (depth) below that called it, or -1 (main thread)
   Thread main;
+  // The value an output (or a visible `set_x` write) on the main thread will carry, fixed when
+  // the thread reached it — in systems whose shared variables propagate (Config::copies), where
+  // the value would otherwise change under the waiting offer. RoboTool reads the variables when
+  // the statement starts; a stable state then offers exactly that value (test8, rp-var-visible).
+  std::optional<Value> latched;
   std::vector<Thread> during;              // per depth, when the def has during actions
   std::vector<std::int64_t> deadlines;     // remaining + 1; 0 = inactive
   std::vector<std::int64_t> clocks;
@@ -53,6 +58,16 @@ struct Config {
   std::vector<std::vector<Frame>> instances;  // frame stacks, bottom = the machine itself
   std::vector<Value> shared;                  // shared variables of the system
   std::vector<std::optional<Value>> buffers;  // asynchronous connections
+  // Shared variables used by several machines (or set by the platform) propagate (semantics.md
+  // §5): each user reads and writes its own copy; a write is published to `shared` (the
+  // memory) and then refreshed into the other users' copies by internal steps, all before time
+  // passes. One entry per (slot, user) of Layout::copies, in that order.
+  struct Copy {
+    Value value;
+    bool unpublished = false;  // written by its user, not yet in the memory
+    bool stale = false;        // the memory holds a newer value
+  };
+  std::vector<Copy> copies;
   bool clockResetSeen = false;                // SystemOptions::observedClock
   bool clockReadBeforeReset = false;
 };
@@ -64,6 +79,7 @@ struct Layout {
   const sema::Model* model = nullptr;  // field types of records
   std::vector<const sema::Type*> sharedTypes;
   std::vector<const sema::Type*> bufferTypes;  // null: untyped event (the buffer holds a unit)
+  std::vector<std::pair<int, int>> copies;      // (shared slot, instance) of Config::copies
   bool concreteReals = false;
   bool trackClock = false;
 };

@@ -77,7 +77,8 @@ class MachineStepper::Env final : public Environment {
       }
     }
     if (auto it = s_.setup_.sharedSlots.find(decl); it != s_.setup_.sharedSlots.end()) {
-      out = c_.shared[it->second];
+      const int copy = s_.copyOf(instance_, it->second);
+      out = copy >= 0 ? c_.copies[copy].value : c_.shared[it->second];
       return true;
     }
     if (const auto* v = as<VarDecl>(decl); v && v->isConst) {
@@ -131,6 +132,7 @@ class MachineStepper::Scratch {
       // Only what a move of one instance can change differs from the base.
       if (slot.dirty >= 0) config_->instances[slot.dirty] = from.instances[slot.dirty];
       config_->shared = from.shared;
+      config_->copies = from.copies;
       config_->buffers = from.buffers;
       config_->clockResetSeen = from.clockResetSeen;
       config_->clockReadBeforeReset = from.clockReadBeforeReset;
@@ -399,7 +401,13 @@ bool MachineStepper::assignName(Config& c, int instance, const QualifiedName& na
     }
   }
   if (auto it = setup_.sharedSlots.find(d); it != setup_.sharedSlots.end()) {
-    c.shared[it->second] = v;
+    const int copy = copyOf(instance, it->second);
+    if (copy >= 0) {
+      c.copies[copy].value = v;
+      c.copies[copy].unpublished = true;
+    } else {
+      c.shared[it->second] = v;
+    }
     return true;
   }
   fail("'" + name.str() + "' is not a variable this machine can write", name.range);
@@ -529,6 +537,12 @@ bool MachineStepper::settle(Config& c, int instance) {
       continue;
     }
     const Instr& in = def.code[f.main.pc];
+    const bool visibleWrite = in.op == OpCode::Assign && visibleWriteSlot(c, instance, in) != kNone;
+    if (setup_.latchOutputs && (visibleWrite || (in.op == OpCode::Output && in.expr)) && !f.latched) {
+      Value v;
+      if (eval(c, instance, *in.expr, v)) c.instances[instance].back().latched = std::move(v);
+    }
+    if (visibleWrite) return true;  // a visible set_x: a move
     switch (in.op) {
       case OpCode::End:
         blockEnd(c, instance);
@@ -706,6 +720,47 @@ void MachineStepper::offerTransition(const Config& c, int instance, int transiti
 
 // --- the moves of a frame -------------------------------------------------------------------
 
+int MachineStepper::visibleWriteSlot(const Config& c, int instance, const Instr& in) {
+  if (setup_.visibleSlots.empty() || in.op != OpCode::Assign || !in.lhs) return kNone;
+  const Decl* d = resolve(in.lhs->base).decl;
+  const Frame& f = c.instances[instance].back();
+  const MachineDef& def = defOf(f);
+  if (def.variableIndex.count(d) || def.paramIndex.count(d)) return kNone;
+  const auto& stack = c.instances[instance];
+  for (std::size_t k = stack.size() - 1; k-- > 0;)
+    if (callerVariable(defOf(stack[k]), defOf(stack[k + 1]), d) != kNone) return kNone;
+  auto it = setup_.sharedSlots.find(d);
+  if (it == setup_.sharedSlots.end() || !setup_.visibleSlots[it->second]) return kNone;
+  return it->second;
+}
+
+void MachineStepper::visibleWriteMove(const Config& c, int instance, int depth, const Sink& sink) {
+  Scratch nextScratch(*this, c, instance);
+  Config& next = nextScratch.config();
+  Frame& f = top(next, instance);
+  Thread& t = depth < 0 ? f.main : f.during[depth];
+  const Instr& in = defOf(f).code[t.pc];
+  const int slot = visibleWriteSlot(c, instance, in);
+  Value v;
+  if (depth < 0 && f.latched) {
+    v = *f.latched;
+    f.latched.reset();
+  } else if (!eval(next, instance, *in.expr, v)) {
+    return;
+  }
+  if (!assign(next, instance, *in.lhs, v)) return;
+  LocalMove move;
+  move.kind = MoveKind::Set;
+  move.def = f.def;
+  move.index = slot;
+  const int copy = copyOf(instance, slot);  // the whole variable (a field write changes part of it)
+  move.value = copy >= 0 ? next.copies[copy].value : next.shared[slot];
+  ++t.pc;
+  if (depth < 0) settle(next, instance);
+  else normalizeDuring(next, instance, depth);
+  sink(move, next);
+}
+
 void MachineStepper::mainMoves(const Config& c, int instance, const Sink& sink) {
   const Frame& f = c.instances[instance].back();
   const MachineDef& def = defOf(f);
@@ -715,16 +770,22 @@ void MachineStepper::mainMoves(const Config& c, int instance, const Sink& sink) 
   move.def = f.def;
   move.index = in.event;
   switch (in.op) {
+    case OpCode::Assign:
+      visibleWriteMove(c, instance, -1, sink);
+      return;
     case OpCode::Output: {
       Scratch nextScratch(*this, c, instance);
       Config& next = nextScratch.config();
       move.kind = MoveKind::Event;
       move.out = true;
-      if (in.expr) {
+      if (f.latched) {
+        move.value = *f.latched;
+      } else if (in.expr) {
         if (!eval(next, instance, *in.expr, move.value)) return;
       } else {
         move.value = Value::unit();
       }
+      top(next, instance).latched.reset();
       ++top(next, instance).main.pc;
       settle(next, instance);
       sink(move, next);
@@ -816,6 +877,7 @@ bool MachineStepper::normalizeDuring(Config& c, int instance, int depth) {
       t = Thread{};
       return true;
     }
+    if (in.op == OpCode::Assign && visibleWriteSlot(c, instance, in) != kNone) return true;
     if (in.op == OpCode::Wait) {
       if (!setup_.timed) {
         ++t.pc;
@@ -853,6 +915,10 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
     normalizeDuring(next, instance, depth);
     sink(move, next);
   };
+  if (in.op == OpCode::Assign && visibleWriteSlot(c, instance, in) != kNone) {
+    visibleWriteMove(c, instance, depth, sink);
+    return;
+  }
   switch (in.op) {
     case OpCode::Output: {
       Scratch nextScratch(*this, c, instance);
@@ -1051,6 +1117,7 @@ bool MachineStepper::canTock(const Config& c, int instance) {
         if (t.pc == kNoPc) continue;
         const Instr& in = def.code[t.pc];
         if (in.op == OpCode::CallUndefined) return false;
+        if (in.op == OpCode::Assign && visibleWriteSlot(c, instance, in) != kNone) return false;  // urgent
         if (in.op == OpCode::Wait && t.wait == 0) return false;
       }
       // A transition deadline `<{d}`: the trigger must happen within d units of the source

@@ -19,7 +19,8 @@
 
 namespace rc::semantics {
 
-enum class MoveKind : std::uint8_t { Tau, Event, Call, Terminate };
+// Set: a write of a variable the platform provides, a visible `set_x.v` (index = shared slot).
+enum class MoveKind : std::uint8_t { Tau, Event, Call, Terminate, Set };
 
 struct LocalMove {
   MoveKind kind = MoveKind::Tau;
@@ -42,6 +43,13 @@ struct StepperSetup {
   bool timed = false;
   // Shared variables of the system: VarDecl → slot in Config::shared.
   std::map<const ast::Decl*, int> sharedSlots;
+  // Per shared slot: are writes visible events (Structure::setChannels)?
+  std::vector<bool> visibleSlots;
+  // Per instance, per shared slot: the index of the instance's copy in Config::copies, or -1
+  // (the slot does not propagate: everyone uses Config::shared directly).
+  std::vector<std::vector<int>> copyIndex;
+  // Latch the value of an output / visible write when the main thread reaches it (Frame::latched).
+  bool latchOutputs = false;
   const ast::Decl* observedClock = nullptr;
   // A constant a machine requires through an interface, given its value by a constant of the
   // same name declared in its controller: interface constant → controller constant.
@@ -112,6 +120,16 @@ class MachineStepper {
   void duringMoves(const Config& c, int instance, int depth, const Sink& sink);
   void mainMoves(const Config& c, int instance, const Sink& sink);
   bool normalizeDuring(Config& c, int instance, int depth);
+  int copyOf(int instance, int slot) const {
+    if (static_cast<std::size_t>(instance) >= setup_.copyIndex.size()) return -1;
+    const auto& row = setup_.copyIndex[instance];
+    return static_cast<std::size_t>(slot) < row.size() ? row[slot] : -1;
+  }
+  // The shared slot an Assign instruction writes when that write is a visible `set_x` event,
+  // else kNone (locals, parameters and the caller's variables shadow shared ones).
+  int visibleWriteSlot(const Config& c, int instance, const Instr& in);
+  // Offers the visible write at `thread` (main or a during thread at `depth`, -1 for main).
+  void visibleWriteMove(const Config& c, int instance, int depth, const Sink& sink);
   bool execSilent(Config& c, int instance, Thread& thread, const Instr& in);
   bool assign(Config& c, int instance, const ast::LValue& lhs, const Value& v);
   bool assignName(Config& c, int instance, const ast::QualifiedName& name, const Value& v);

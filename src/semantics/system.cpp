@@ -30,6 +30,9 @@ class System final : public RoboChartSystem {
     for (const auto& in : s_->instances) layout_.baseDefs.push_back(in.def);
     for (const auto* v : s_->shared) layout_.sharedTypes.push_back(inst.model().typeOf(*v));
     layout_.bufferTypes = s_->bufferTypes;
+    for (std::size_t slot = 0; slot < s_->shared.size(); ++slot)
+      if (propagates(static_cast<int>(slot)))
+        for (int user : s_->sharedUsers[slot]) layout_.copies.emplace_back(static_cast<int>(slot), user);
     layout_.concreteReals = inst.domain().kind() == DomainKind::Concrete;
     layout_.trackClock = options.observedClock != nullptr;
     buildNames();
@@ -61,7 +64,31 @@ class System final : public RoboChartSystem {
     for (std::size_t i = 0; i < s_->shared.size(); ++i) {
       c.shared[i] = inst_.domain().defaultValue(layout_.sharedTypes[i]);
     }
-    // Shared variables take their initialisers (evaluated without a machine in scope).
+    // The platform's initial values are in the memory only: each user's copy starts at the
+    // default and is refreshed by an internal step (test8: before the first tock a machine may
+    // still read 0).
+    std::vector<bool> initialised(s_->shared.size(), false);
+    for (std::size_t i = 0; i < s_->shared.size(); ++i) {
+      const ast::Expr* init = i < s_->platformInit.size() ? s_->platformInit[i] : nullptr;
+      if (!init) continue;
+      struct NoVariables final : Environment {
+        bool lookup(const ast::Decl*, Value&) override { return false; }
+        std::int64_t since(const ast::Decl*) override { return 0; }
+        std::int64_t sinceEntry(const ast::Decl*) override { return 0; }
+      } none;
+      ExpressionEvaluator evaluator(inst_);
+      Value v;
+      if (evaluator.evaluate(*init, none, v) == EvalStatus::Ok) {
+        c.shared[i] = inst_.domain().coerce(layout_.sharedTypes[i], v);
+        initialised[i] = true;
+      }
+    }
+    c.copies.resize(layout_.copies.size());
+    for (std::size_t k = 0; k < layout_.copies.size(); ++k) {
+      const int slot = layout_.copies[k].first;
+      c.copies[k].value = inst_.domain().defaultValue(layout_.sharedTypes[slot]);
+      c.copies[k].stale = initialised[slot];
+    }
     c.buffers.resize(s_->bufferTypes.size());
     for (std::size_t i = 0; i < s_->instances.size(); ++i) {
       // An operation checked on its own takes its parameters from `with parameter` clauses.
@@ -107,10 +134,25 @@ class System final : public RoboChartSystem {
     setup.instantiation = &inst_;
     setup.timed = options_.timed;
     setup.sharedSlots = s_->sharedSlots;
+    for (int ch : s_->setChannels) setup.visibleSlots.push_back(ch != kNone);
+    setup.copyIndex.assign(s_->instances.size(), std::vector<int>(s_->shared.size(), -1));
+    for (std::size_t slot = 0; slot < s_->shared.size(); ++slot)
+      setup.latchOutputs = setup.latchOutputs || propagates(static_cast<int>(slot));
+    int copies = 0;  // the order of layout_.copies
+    for (std::size_t slot = 0; slot < s_->shared.size(); ++slot)
+      if (propagates(static_cast<int>(slot)))
+        for (int user : s_->sharedUsers[slot]) setup.copyIndex[user][slot] = copies++;
     setup.observedClock = options_.observedClock;
     setup.constantAliases = s_->constantAliases;
     for (const auto& in : s_->instances) setup.instanceReferences.push_back(in.reference);
     return setup;
+  }
+
+  // Does a shared slot propagate between copies (several users, or a platform initial value)?
+  bool propagates(int slot) const {
+    return s_->sharedUsers.size() > static_cast<std::size_t>(slot) &&
+           (s_->sharedUsers[slot].size() > 1 ||
+            (s_->platformInit.size() > static_cast<std::size_t>(slot) && s_->platformInit[slot]));
   }
 
   Config decode(std::string_view state) const {
@@ -291,6 +333,8 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
     into.instances[i] = from.instances[i];
     for (std::size_t k = 0; k < into.shared.size(); ++k)
       if (from.shared[k] != c.shared[k]) into.shared[k] = from.shared[k];
+    for (std::size_t k = 0; k < into.copies.size(); ++k)
+      if (layout_.copies[k].second == i) into.copies[k] = from.copies[k];  // instance i's own copies
     into.clockResetSeen = into.clockResetSeen || from.clockResetSeen;
     into.clockReadBeforeReset = into.clockReadBeforeReset || from.clockReadBeforeReset;
   };
@@ -359,6 +403,11 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
         break;
       case MoveKind::Terminate:
         break;
+      case MoveKind::Set: {
+        std::uint32_t id = eventId(s_->setChannels[m.index], false, m.value);
+        if (id != UINT32_MAX) emitLocal(id, i, next);
+        break;
+      }
       case MoveKind::Call: {
         int ch = callChannel(i, m);
         if (ch == kNone) {
@@ -463,6 +512,28 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
           break;
         }
     }
+  }
+
+  // Propagation of shared variables (semantics.md §5): publishing a copy's write to the
+  // memory marks every other copy of the slot stale; refreshing a stale copy (not holding its
+  // own unpublished write) reads the memory. Internal steps: maximal progress completes them
+  // before time passes.
+  for (std::size_t k = 0; k < c.copies.size(); ++k) {
+    const Config::Copy& copy = c.copies[k];
+    if (!copy.unpublished && !copy.stale) continue;
+    const int slot = layout_.copies[k].first;
+    combined_ = c;
+    if (copy.unpublished) {
+      combined_.shared[slot] = copy.value;
+      combined_.copies[k].unpublished = false;
+      for (std::size_t j = 0; j < c.copies.size(); ++j)
+        if (j != k && layout_.copies[j].first == slot) combined_.copies[j].stale = true;
+      combined_.copies[k].stale = false;
+    } else {
+      combined_.copies[k].value = c.shared[slot];
+      combined_.copies[k].stale = false;
+    }
+    emit(check::kTau, combined_);
   }
 
   // Termination: every instance synchronises on `terminate` (semantics.md §4.6).

@@ -74,6 +74,7 @@ class Builder {
     }
     if (!ok_) return nullptr;
     collectShared();
+    bindPlatformVariables();
     aliasRequiredConstants();
     // Operations read their caller's clocks: one saturation bound for the whole system.
     std::int64_t cap = 1;
@@ -320,6 +321,7 @@ class Builder {
       if (target->kind == ItemKind::RoboticPlatform) {
         platforms.insert(decl);
         platforms.insert(target);
+        platformVariableOwners_.push_back(target);
       } else if (target->kind == ItemKind::Controller) {
         boundaries.push_back(addController(*static_cast<const ControllerDecl*>(target), prefix_ + "::" + decl->name.text));
         if (!ok_) return;
@@ -395,6 +397,47 @@ class Builder {
           s_->sharedSlots[v] = static_cast<int>(s_->shared.size());
           s_->shared.push_back(v);
         }
+    s_->sharedUsers.assign(s_->shared.size(), {});
+    for (std::size_t i = 0; i < s_->instances.size(); ++i) {
+      std::set<int> slots;
+      for (int d : reachableDefs(s_->instances[i].def))
+        for (const auto* v : s_->defs[d]->sharedVariables) slots.insert(s_->sharedSlots.at(v));
+      for (int slot : slots) s_->sharedUsers[slot].push_back(static_cast<int>(i));
+    }
+  }
+
+  // Variables a robotic platform of the module provides (`provides I` with variables): the
+  // software's writes to them are visible (rp-var-visible: `M::set_reqx.v`).
+  void bindPlatformVariables() {
+    s_->setChannels.assign(s_->shared.size(), kNone);
+    s_->platformInit.assign(s_->shared.size(), nullptr);
+    // A variable the platform declares itself, with an initialiser, gives the slot of that name
+    // its first value (test8: `var y : nat = 1` in the platform, `y` required by the machines).
+    for (const Decl* platform : platformVariableOwners_)
+      if (const auto* container = as<ContainerDecl>(platform))
+        for (const auto& item : container->items)
+          if (const auto* vl = as<VarList>(item.get()); vl && !vl->isConst)
+            for (const auto& v : vl->vars)
+              for (std::size_t slot = 0; slot < s_->shared.size(); ++slot)
+                if (v->init && s_->shared[slot]->name.text == v->name.text) s_->platformInit[slot] = v->init.get();
+    for (const Decl* platform : platformVariableOwners_) {
+      const auto* container = as<ContainerDecl>(platform);
+      if (!container) continue;
+      for (const auto& item : container->items) {
+        const auto* ir = as<InterfaceRef>(item.get());
+        if (!ir || ir->mode != InterfaceMode::Provides) continue;
+        const auto* iface = as<ContainerDecl>(dereference(model_, model_.target(ir->target)));
+        if (!iface) continue;
+        for (const auto& m : iface->items)
+          if (const auto* vl = as<VarList>(m.get()); vl && !vl->isConst)
+            for (const auto& v : vl->vars) {
+              auto slot = s_->sharedSlots.find(v.get());
+              if (slot == s_->sharedSlots.end()) continue;
+              s_->setChannels[slot->second] =
+                  addChannel(prefix_ + "::set_" + v->name.text, false, types(model_.typeOf(*v)));
+            }
+      }
+    }
   }
 
   static std::vector<const sema::Type*> types(const sema::Type* t) {
@@ -458,6 +501,7 @@ class Builder {
   std::map<const Decl*, int> opDefs_;
   std::vector<std::unique_ptr<std::vector<const Decl*>>> keepAlive_;
   std::string prefix_;
+  std::vector<const Decl*> platformVariableOwners_;  // the module's robotic platforms
   const Decl* referenceElement_ = nullptr;
   bool ok_ = true;
 };

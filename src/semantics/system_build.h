@@ -53,6 +53,14 @@ struct Structure {
   std::vector<std::string> bufferNames;
   std::vector<const ast::VarDecl*> shared;
   std::map<const ast::Decl*, int> sharedSlots;
+  // Per shared slot: the channel of its visible `set_x` event (a variable the module's robotic
+  // platform provides: each write by the software is seen, `M::set_x.v`), or kNone.
+  std::vector<int> setChannels;
+  // Per shared slot: the instances that use it, and the platform's initial value (a variable
+  // of the module's robotic platform with the slot's name and an initialiser), or null. A slot
+  // with several users or a platform initial value propagates (Config::copies).
+  std::vector<std::vector<int>> sharedUsers;
+  std::vector<const ast::Expr*> platformInit;
   std::map<const ast::Decl*, const ast::Decl*> constantAliases;  // see StepperSetup
   int terminateChannel = kNone;  // kNone: termination is hidden (modules)
   int tockChannel = kNone;

@@ -156,5 +156,93 @@ TEST(Timed, MaximalProgressAcrossMachines) {
   EXPECT_EQ(check::checkTimedDeadlockFree(*b.system).verdict, check::Verdict::Holds);
 }
 
+// W writes the shared x and then tells R, which outputs the x it sees. Untimed, the write may
+// not have reached R's copy yet (0 or 1); timed, a tock between the write and the signal
+// guarantees it (semantics.md §5; the corpus tests test8 and rp-var-visible).
+const char* kSharedVariable = R"(package P
+interface X { var x : nat }
+interface E { event seen : nat }
+controller C {
+  uses X
+  uses E
+  stm W {
+    requires X
+    event sig
+    initial i
+    state s {}
+    final f
+    transition t0 { from i to s action x = 1 ; WAIT_HERE sig }
+    transition t1 { from s to f }
+  }
+  stm R {
+    requires X
+    event sig
+    event seen : nat
+    initial i
+    state s {}
+    final f
+    transition t0 { from i to s }
+    transition t1 { from s to f trigger sig action seen!x }
+  }
+  connection W on sig to R on sig
+  connection R on seen to C on seen
+}
+)";
+
+std::string withWait(const std::string& wait) {
+  std::string m = kSharedVariable;
+  m.replace(m.find("WAIT_HERE"), 9, wait);
+  return m;
+}
+
+TEST(SharedVariables, AWriteReachesTheOtherMachinesCopyBeforeTimePasses) {
+  auto untimed = build(withWait(""), "P::C", false);
+  ASSERT_TRUE(untimed.system) << untimed.errors;
+  Set t = traces(*untimed.system, 1);
+  EXPECT_TRUE(t.count("P::C::seen.out.0")) << "not yet propagated";
+  EXPECT_TRUE(t.count("P::C::seen.out.1")) << "propagated";
+  auto timed = build(withWait("wait(1) ;"), "P::C", true);
+  ASSERT_TRUE(timed.system) << timed.errors;
+  Set u = traces(*timed.system, 2);
+  EXPECT_TRUE(u.count("tock, P::C::seen.out.1"));
+  EXPECT_FALSE(u.count("tock, P::C::seen.out.0"));
+}
+
+// A variable the module's platform provides: every write by the software is a visible
+// `M::set_v.value`, at once; a platform's own initialiser reaches the machines' copies by an
+// internal step (before that they read the default).
+TEST(SharedVariables, PlatformVariablesAreSetVisiblyAndInitialisedByThePlatform) {
+  auto b = build(R"(package P
+interface PV { var v : nat }
+interface I { var y : nat }
+interface E { event out : nat }
+robotic platform RP { provides PV var y : nat = 2 uses E }
+controller C {
+  requires PV
+  requires I
+  uses E
+  stm S {
+    requires PV
+    requires I
+    event out : nat
+    initial i
+    state s {}
+    transition t0 { from i to s action v = 1 ; out!y }
+  }
+  connection S on out to C on out
+}
+module M {
+  rref rp = RP
+  cref c = C
+  connection c on out to rp on out ( _async )
+}
+)", "P::M", false);
+  ASSERT_TRUE(b.system) << b.errors;
+  Set t = traces(*b.system, 2);
+  EXPECT_TRUE(t.count("P::M::set_v.1, P::M::out.out.2")) << "the platform's y = 2 propagated";
+  EXPECT_TRUE(t.count("P::M::set_v.1, P::M::out.out.0")) << "not yet propagated";
+  EXPECT_FALSE(t.count("P::M::out.out.2")) << "the write comes first";
+}
+
 }  // namespace
 }  // namespace rc::semantics::testing
