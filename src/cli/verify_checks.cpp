@@ -260,15 +260,6 @@ AssertionResult baseResult(const AssertionEntry& entry) {
   return r;
 }
 
-const char* timingWord(ast::Timing t) {
-  switch (t) {
-    case ast::Timing::Timed: return "timed";
-    case ast::Timing::Untimed: return "untimed";
-    case ast::Timing::Default: return "both";
-  }
-  return "both";
-}
-
 AssertionResult finished(AssertionResult r, AssertionVerdict verdict, std::string message) {
   r.verdict = verdict;
   r.message = std::move(message);

@@ -207,15 +207,6 @@ class AssertReader {
   CspAssertQuery out_;
 };
 
-const char* timingWord(ast::Timing t) {
-  switch (t) {
-    case ast::Timing::Timed: return "timed";
-    case ast::Timing::Untimed: return "untimed";
-    case ast::Timing::Default: return "both";
-  }
-  return "both";
-}
-
 }  // namespace
 
 CspAssertQuery readCspAssert(const SourceManager& sources, const AssertionEntry& entry) {

@@ -2,6 +2,15 @@
 
 namespace rc::cli {
 
+const char* timingWord(ast::Timing t) {
+  switch (t) {
+    case ast::Timing::Timed: return "timed";
+    case ast::Timing::Untimed: return "untimed";
+    case ast::Timing::Default: return "both";
+  }
+  return "both";
+}
+
 const char* verdictWord(AssertionVerdict v) {
   switch (v) {
     case AssertionVerdict::Holds: return "holds";

@@ -14,6 +14,8 @@ namespace rc::cli {
 
 enum class AssertionVerdict { Holds, Fails, Unsupported, Error };
 const char* verdictWord(AssertionVerdict v);
+// "timed", "untimed" or "both" (no prefix): the semantics an assertion asks for.
+const char* timingWord(ast::Timing t);
 
 struct RenderedStep {
   std::string event;  // "" for the initial configuration; "τ", "✓", "tock" or an event name
