@@ -4,6 +4,7 @@
 // traces, from code generated with the checker's bounded types, against the finite system.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 #include "cli/verify_project.h"
 #include "cli/verify_report.h"
 #include "cli/verify_target.h"
+#include "sema/suggest.h"
 #include "semantics/replay.h"
 
 namespace rc::cli {
@@ -114,6 +116,32 @@ int runConform(const ConformOptions& opt) {
     return kExitOk;
   }
   const TraceLine& bad = trace[r.accepted];
+  // An event no channel of the model has is most likely a typo or the wrong element's prefix.
+  const std::string channel = bad.event.substr(0, bad.event.find('.', bad.event.rfind("::") == std::string::npos
+                                                                          ? 0
+                                                                          : bad.event.rfind("::")));
+  const auto channels = built.system->channelNames();
+  if (bad.event != "tick" && bad.event != "✓" &&
+      std::find(channels.begin(), channels.end(), channel) == channels.end()) {
+    const std::string suggestion = sema::closest(channel, channels);
+    std::string hint = suggestion.empty() ? "" : fmt::format("; did you mean '{}'?", suggestion);
+    if (suggestion.empty() && !channels.empty()) {
+      // A different element's prefix: the channel with the same last name.
+      const std::string last = channel.substr(channel.rfind("::") == std::string::npos ? 0 : channel.rfind("::") + 2);
+      for (const auto& c : channels)
+        if (c.size() > last.size() && c.compare(c.size() - last.size(), last.size(), last) == 0 &&
+            c[c.size() - last.size() - 1] == ':') {
+          hint = fmt::format("; did you mean '{}'? (the events of {} are named after it)", c,
+                             built.system->elementName());
+          break;
+        }
+    }
+    if (opt.format != "json") {
+      fmt::print("{}:{}: does not conform: '{}' is not an event of {}: it has no channel '{}'{}\n", opt.traceFile,
+                 bad.line, bad.event, built.system->elementName(), channel, hint);
+      return kExitModelErrors;
+    }
+  }
   fmt::print("{}:{}: does not conform: '{}' is not allowed after the first {} event{} of the trace "
              "({}, timed semantics, {})\n",
              opt.traceFile, bad.line, bad.event, r.accepted, r.accepted == 1 ? "" : "s", built.system->elementName(),

@@ -1,6 +1,8 @@
 // Private to sema: the name resolver (resolve*.cpp) and helpers typecheck*.cpp shares.
 #pragma once
 
+#include "sema/suggest.h"
+
 // GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string&&`
 // (GCC bug 105329); message building here does that a lot.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
@@ -49,10 +51,9 @@ const ast::Decl* derefDecl(const Model& m, const ast::Decl* d);
 // looking through references.
 std::vector<const ast::Decl*> membersNamed(const Model& m, const ast::Decl* d, const std::string& name);
 
-// Edit distance, for did-you-mean notes.
-size_t editDistance(const std::string& a, const std::string& b);
-// The closest candidate within a small distance, or "".
-std::string closest(const std::string& name, const std::vector<std::string>& candidates);
+// Edit distance and the closest candidate, for did-you-mean notes (suggest.h).
+using sema::closest;
+using sema::editDistance;
 
 // The Type a type expression denotes (also cached in model.typeExprType). Reports VectorDim.
 const Type* typeFromExpr(Model& m, const ast::TypeExpr* t, DiagnosticEngine& diags);

@@ -119,6 +119,11 @@ class System final : public RoboChartSystem {
   }
   const std::optional<std::string>& runtimeError() const override { return stepper_.error(); }
   void setReplayEvent(std::string_view event) override { replay_.assign(event); }
+  std::vector<std::string> channelNames() const override {
+    std::vector<std::string> out;
+    for (const Channel& c : s_->channels) out.push_back(c.name);
+    return out;
+  }
   const ast::Decl& element() const override { return element_; }
   const std::string& elementName() const override { return s_->elementName; }
 

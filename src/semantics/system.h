@@ -58,6 +58,10 @@ class RoboChartSystem : public check::TransitionSystem {
   // internal inputs (from buffers and synchronising outputs) are always followed.
   virtual void setReplayEvent(std::string_view event) = 0;
 
+  // The names of the visible channels (`pkg::Mod::obstacle`, `tock`), events of dynamic
+  // channels included, for messages about a name that is none of them.
+  virtual std::vector<std::string> channelNames() const = 0;
+
   // The element this system is the semantics of, and its RoboTool name (`pkg::Stm`).
   virtual const ast::Decl& element() const = 0;
   virtual const std::string& elementName() const = 0;

@@ -147,6 +147,15 @@ TEST(Conform, JsonNamesTheRejectedEventAndItsLine) {
   EXPECT_EQ(j["allowed"], nlohmann::json::array({"p::Count::out.out.5", "tock"}));
 }
 
+TEST(Conform, AnEventOfNoChannelGetsADidYouMean) {
+  auto typo = conform("p::Count", "p::Count::og.in.1\n");
+  EXPECT_EQ(typo.status, 1) << typo.output;
+  EXPECT_NE(typo.output.find("it has no channel 'p::Count::og'; did you mean 'p::Count::go'?"), std::string::npos)
+      << typo.output;
+  auto prefix = conform("p::C", "p::A::inp.in.1\n");
+  EXPECT_NE(prefix.output.find("did you mean 'p::C::inp'?"), std::string::npos) << prefix.output;
+}
+
 TEST(Conform, UsageErrorsExitTwo) {
   EXPECT_EQ(runRobochart("conform").status, 2);
   auto missing = conform("p::Count", "", "--trace /no/such/file.trace");
