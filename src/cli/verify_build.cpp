@@ -44,6 +44,7 @@ BuiltSystem buildElementSystem(const sema::Project& project, const BuildRequest&
   semantics::SystemOptions options;
   options.timed = request.timed;
   options.observedClock = request.observedClock;
+  options.visibleStates = request.visibleStates;
   DiagnosticEngine buildDiags;
   built.system = semantics::buildSystem(project.model, *request.element, *built.instantiation, options, buildDiags);
   collect(project.sources, buildDiags, built);

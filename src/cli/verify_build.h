@@ -23,6 +23,7 @@ struct BuildRequest {
   const ast::Decl* observedClock = nullptr;
   // Finite for checking; Concrete (unbounded integers, doubles) for replaying recorded traces.
   semantics::DomainKind domain = semantics::DomainKind::Finite;
+  bool visibleStates = false;  // VS_O__: `…::S::entered` events visible
 };
 
 struct BuiltSystem {

@@ -81,7 +81,11 @@ csp::Value fieldValue(const std::string& text) {
   return csp::Value::name(text);
 }
 
-const char* const kProcessSuffixes[] = {"::O__", "::D__"};
+const char* const kProcessSuffixes[] = {"::O__", "::D__", "::VS_O__", "::VS__"};
+
+bool isVisibleStatesProcess(std::string_view name) {
+  return name.ends_with("::VS_O__") || name.ends_with("::VS__");
+}
 
 }  // namespace
 
@@ -121,6 +125,22 @@ const std::vector<std::string>* ModelResolver::eventsOf(const ast::Decl* element
   return &names;
 }
 
+const std::vector<std::string>* ModelResolver::visibleStateEventsOf(const ast::Decl* element) {
+  if (auto it = enteredEvents_.find(element); it != enteredEvents_.end()) return &it->second;
+  BuildRequest request = base_;
+  request.element = element;
+  request.observedClock = nullptr;
+  request.visibleStates = true;
+  BuiltSystem built = buildElementSystem(project_, request);
+  if (!built.system) return nullptr;
+  std::vector<std::string>& names = enteredEvents_[element];
+  for (check::EventId e = 0; e < built.system->eventCount(); ++e) {
+    std::string_view n = built.system->eventName(e);
+    if (n.ends_with("::entered")) names.emplace_back(n);
+  }
+  return &names;
+}
+
 std::vector<std::string> ModelResolver::channelNames() {
   std::vector<std::string> out;
   std::vector<std::vector<csp::Value>> ignored;
@@ -143,6 +163,21 @@ bool ModelResolver::channelEvents(std::string_view name, std::vector<std::vector
     if (!base_.timed) return false;
     out = {{}};
     return true;
+  }
+  // `Pkg::Stm::S::entered` (VS_O__): an event of the element's visible-states alphabet.
+  if (name.ends_with("::entered")) {
+    for (std::size_t cut = name.rfind("::", name.size() - 10); cut != std::string_view::npos && cut > 0;
+         cut = name.rfind("::", cut - 1)) {
+      const ast::Decl* element = elementNamed(name.substr(0, cut));
+      if (!element) continue;
+      const auto* events = visibleStateEventsOf(element);
+      if (events && std::find(events->begin(), events->end(), name) != events->end()) {
+        out = {{}};
+        return true;
+      }
+      return false;
+    }
+    return false;
   }
   // The channel's element is its name without the last `::part`.
   std::size_t scope = name.rfind("::");
@@ -230,12 +265,13 @@ std::unique_ptr<check::TransitionSystem> ModelResolver::process(std::string_view
       element = elementNamed(name.substr(0, name.size() - s.size()));
   }
   if (!element) {
-    if (error) *error = fmt::format("'{}' is not the process of a model element (O__ or D__)", name);
+    if (error) *error = fmt::format("'{}' is not the process of a model element (O__, D__ or VS_O__)", name);
     return nullptr;
   }
   BuildRequest request = base_;
   request.element = element;
   request.observedClock = nullptr;
+  request.visibleStates = isVisibleStatesProcess(name);
   // The arguments after id__ are the element's constants, in RoboTool's order.
   if (args.size() > 1) {
     std::vector<const ast::VarDecl*> constants;

@@ -38,12 +38,15 @@ class ModelResolver final : public csp::ModelResolver {
  private:
   // The events of an element (built once, cached).
   const std::vector<std::string>* eventsOf(const ast::Decl* element);
+  // The `…::S::entered` events of the element's visible-states system (VS_O__), built once.
+  const std::vector<std::string>* visibleStateEventsOf(const ast::Decl* element);
   void indexElements();
 
   const sema::Project& project_;
   BuildRequest base_;
   std::map<std::string, const ast::Decl*, std::less<>> elements_;  // RoboTool name → element
   std::map<const ast::Decl*, std::vector<std::string>> events_;
+  std::map<const ast::Decl*, std::vector<std::string>> enteredEvents_;
   std::map<std::string, std::vector<std::vector<csp::Value>>, std::less<>> channels_;
   bool channelsIndexed_ = false;
   std::vector<BuiltSystem> keep_;  // instantiations of the processes handed out

@@ -23,6 +23,8 @@ enum class Mode : std::uint8_t {
   Action,       // running the action of `transition`
   Terminating,  // a top-level final state was entered: `terminate` is offered
   Done,         // terminated: ✓ follows
+  Announcing,   // visible states (VS_O__): `…::S::entered` of node `exiting` is offered, then
+                // of its newly entered ancestors up to depth enterDepth, innermost first
 };
 
 inline constexpr int kNoPc = -1;

@@ -280,7 +280,52 @@ void MachineStepper::start(Config& c, int instance, int def, std::vector<Value> 
   settle(c, instance);
 }
 
-void MachineStepper::becomeStable(Frame& f) {
+void MachineStepper::becomeStable(Frame& f) { finishEntering(f, false); }
+
+void MachineStepper::finishEntering(Frame& f, bool terminate) {
+  if (setup_.visibleStates && !defOf(f).isOperation && f.leaf != kNone) {
+    f.mode = Mode::Announcing;
+    f.exiting = f.leaf;
+    f.main = Thread{};
+    f.transition = terminate ? -2 : kNone;  // -2: a top-level final state: terminate after
+    return;
+  }
+  if (terminate) {
+    f.mode = Mode::Terminating;
+    f.enterDepth = 0;
+  } else {
+    becomeStableNow(f);
+  }
+}
+
+void MachineStepper::announceMove(const Config& c, int instance, const Sink& sink) {
+  Scratch nextScratch(*this, c, instance);
+  Config& next = nextScratch.config();
+  Frame& f = top(next, instance);
+  const MachineDef& def = defOf(f);
+  LocalMove move;
+  move.kind = MoveKind::Entered;
+  move.def = f.def;
+  move.index = f.exiting;
+  const int parent = def.nodes[f.exiting].parent;
+  if (parent != kNone && def.nodes[parent].depth >= f.enterDepth) {
+    f.exiting = parent;  // the enclosing state, entered by the same transition, comes next
+  } else {
+    const bool terminate = f.transition == -2;
+    f.exiting = kNone;
+    f.transition = kNone;
+    if (terminate) {
+      f.mode = Mode::Terminating;
+      f.enterDepth = 0;
+    } else {
+      becomeStableNow(f);
+    }
+    settle(next, instance);
+  }
+  sink(move, next);
+}
+
+void MachineStepper::becomeStableNow(Frame& f) {
   const MachineDef& def = defOf(f);
   f.mode = Mode::Stable;
   f.main = Thread{};
@@ -320,12 +365,7 @@ void MachineStepper::enterTarget(Config& c, int instance, int transition) {
       break;
     case NodeKind::Final:
       if (!f.entryClocks.empty()) f.entryClocks[n.depth] = 0;
-      if (n.parent == kNone) {
-        f.mode = Mode::Terminating;
-        f.enterDepth = 0;
-      } else {
-        becomeStable(f);
-      }
+      finishEntering(f, n.parent == kNone);
       break;
   }
 }
@@ -517,6 +557,7 @@ bool MachineStepper::settle(Config& c, int instance) {
           if (!normalizeDuring(c, instance, static_cast<int>(d))) return false;
         return true;
       case Mode::AtPseudo:
+      case Mode::Announcing:
       case Mode::Done:
         return true;
       case Mode::Terminating:
@@ -1088,6 +1129,9 @@ void MachineStepper::moves(const Config& c, int instance, const Sink& sink) {
     }
     case Mode::Done:
       return;
+    case Mode::Announcing:
+      announceMove(c, instance, sink);
+      return;
   }
 }
 
@@ -1102,6 +1146,7 @@ bool MachineStepper::canTock(const Config& c, int instance) {
   const MachineDef& def = defOf(f);
   switch (f.mode) {
     case Mode::Done:
+    case Mode::Announcing:  // urgent, as the hidden `entered` it stands for
       return false;
     case Mode::Entering:
     case Mode::Exiting:
@@ -1214,6 +1259,7 @@ void MachineStepper::describe(const Config& c, int instance, std::vector<Machine
       case Mode::Action: mc.activity = "action of transition " + transName(f.transition); break;
       case Mode::Terminating: mc.activity = "final state reached"; break;
       case Mode::Done: mc.activity = "terminated"; break;
+      case Mode::Announcing: mc.activity = "entering " + nodeName(f.exiting); break;
     }
     if (f.main.wait > 0) mc.activity += ", waiting " + std::to_string(f.main.wait);
     for (std::size_t i = 0; i < def.variables.size(); ++i)

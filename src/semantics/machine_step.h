@@ -20,7 +20,8 @@
 namespace rc::semantics {
 
 // Set: a write of a variable the platform provides, a visible `set_x.v` (index = shared slot).
-enum class MoveKind : std::uint8_t { Tau, Event, Call, Terminate, Set };
+// Entered: a state of the instance's machine is entered, visibly (index = node; VS_O__).
+enum class MoveKind : std::uint8_t { Tau, Event, Call, Terminate, Set, Entered };
 
 struct LocalMove {
   MoveKind kind = MoveKind::Tau;
@@ -50,6 +51,7 @@ struct StepperSetup {
   std::vector<std::vector<int>> copyIndex;
   // Latch the value of an output / visible write when the main thread reaches it (Frame::latched).
   bool latchOutputs = false;
+  bool visibleStates = false;  // SystemOptions::visibleStates
   const ast::Decl* observedClock = nullptr;
   // A constant a machine requires through an interface, given its value by a constant of the
   // same name declared in its controller: interface constant → controller constant.
@@ -114,6 +116,10 @@ class MachineStepper {
   bool settle(Config& c, int instance);
   void blockEnd(Config& c, int instance);
   void becomeStable(Frame& f);
+  void becomeStableNow(Frame& f);
+  // The end of entering: announce `entered` first (visible states) or go on at once.
+  void finishEntering(Frame& f, bool terminate);
+  void announceMove(const Config& c, int instance, const Sink& sink);
   void enterTarget(Config& c, int instance, int transition);
   void fire(Config& c, int instance, int transition);
   void offerTransition(const Config& c, int instance, int transition, const Sink& sink);

@@ -139,6 +139,7 @@ class System final : public RoboChartSystem {
     setup.instantiation = &inst_;
     setup.timed = options_.timed;
     setup.sharedSlots = s_->sharedSlots;
+    setup.visibleStates = options_.visibleStates;
     for (int ch : s_->setChannels) setup.visibleSlots.push_back(ch != kNone);
     setup.copyIndex.assign(s_->instances.size(), std::vector<int>(s_->shared.size(), -1));
     for (std::size_t slot = 0; slot < s_->shared.size(); ++slot)
@@ -408,6 +409,12 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
         break;
       case MoveKind::Terminate:
         break;
+      case MoveKind::Entered: {
+        const int ch = s_->enteredChannels.empty() ? kNone : s_->enteredChannels[i][m.index];
+        if (ch != kNone) emitLocal(s_->channels[ch].base, i, next);
+        else emitLocal(check::kTau, i, next);
+        break;
+      }
       case MoveKind::Set: {
         std::uint32_t id = eventId(s_->setChannels[m.index], false, m.value);
         if (id != UINT32_MAX) emitLocal(id, i, next);
@@ -622,7 +629,7 @@ bool System::isEntered(std::string_view state, const ast::Decl* node) const {
 std::unique_ptr<RoboChartSystem> buildSystem(const sema::Model& model, const ast::Decl& element,
                                              const Instantiation& instantiation,
                                              const SystemOptions& options, DiagnosticEngine& diags) {
-  auto structure = buildStructure(model, element, instantiation, options.timed, diags);
+  auto structure = buildStructure(model, element, instantiation, options.timed, diags, options.visibleStates);
   if (!structure) return nullptr;
   return std::make_unique<System>(element, std::move(structure), instantiation, options);
 }

@@ -21,6 +21,10 @@ struct SystemOptions {
   // Track `clock C is initialised` for this clock (decisions.md §5): the system then records,
   // per state, whether C has been reset and whether since(C) was read before any reset.
   const ast::Decl* observedClock = nullptr;
+  // RoboTool's visible-states variant (`VS_O__`): entering a state of a machine is a visible
+  // event `pkg::Stm::S::entered` (nested states `…::S::T::entered`), once the state's entry
+  // action and its inner initial state's are done (semantics.md §4.2), innermost first.
+  bool visibleStates = false;
 };
 
 // The configuration of one machine (or operation frame) in a state, for counter-examples,

@@ -43,6 +43,7 @@ struct Endpoint {
 
 class Builder {
  public:
+  bool visibleStates = false;  // SystemOptions::visibleStates
   Builder(const sema::Model& m, const Instantiation& inst, bool timed, DiagnosticEngine& diags)
       : model_(m), inst_(inst), timed_(timed), diags_(diags), s_(std::make_unique<Structure>()) {}
 
@@ -75,6 +76,7 @@ class Builder {
     if (!ok_) return nullptr;
     collectShared();
     bindPlatformVariables();
+    if (visibleStates) bindEnteredEvents();
     aliasRequiredConstants();
     // Operations read their caller's clocks: one saturation bound for the whole system.
     std::int64_t cap = 1;
@@ -406,6 +408,20 @@ class Builder {
     }
   }
 
+  // `…::S::entered` per state and final state of each instance's machine (VS_O__).
+  void bindEnteredEvents() {
+    s_->enteredChannels.assign(s_->instances.size(), {});
+    for (std::size_t i = 0; i < s_->instances.size(); ++i) {
+      const MachineDef& def = *s_->defs[s_->instances[i].def];
+      auto& row = s_->enteredChannels[i];
+      row.assign(def.nodes.size(), kNone);
+      if (def.isOperation) continue;
+      for (std::size_t n = 0; n < def.nodes.size(); ++n)
+        if (def.nodes[n].kind == NodeKind::State || def.nodes[n].kind == NodeKind::Final)
+          row[n] = addChannel(s_->instances[i].name + "::" + def.nodes[n].path + "::entered", false, {});
+    }
+  }
+
   // Variables a robotic platform of the module provides (`provides I` with variables): the
   // software's writes to them are visible (rp-var-visible: `M::set_reqx.v`).
   void bindPlatformVariables() {
@@ -510,8 +526,9 @@ class Builder {
 
 std::unique_ptr<Structure> buildStructure(const sema::Model& model, const Decl& element,
                                           const Instantiation& instantiation, bool timed,
-                                          DiagnosticEngine& diags) {
+                                          DiagnosticEngine& diags, bool visibleStates) {
   Builder b(model, instantiation, timed, diags);
+  b.visibleStates = visibleStates;
   return b.run(element);
 }
 

@@ -61,6 +61,9 @@ struct Structure {
   // with several users or a platform initial value propagates (Config::copies).
   std::vector<std::vector<int>> sharedUsers;
   std::vector<const ast::Expr*> platformInit;
+  // With SystemOptions::visibleStates: per instance, per node of its machine, the channel of
+  // the node's `entered` event (kNone for junctions and for operations' nodes).
+  std::vector<std::vector<int>> enteredChannels;
   std::map<const ast::Decl*, const ast::Decl*> constantAliases;  // see StepperSetup
   int terminateChannel = kNone;  // kNone: termination is hidden (modules)
   int tockChannel = kNone;
@@ -70,7 +73,7 @@ struct Structure {
 // Null after a diagnostic.
 std::unique_ptr<Structure> buildStructure(const sema::Model& model, const ast::Decl& element,
                                           const Instantiation& instantiation, bool timed,
-                                          DiagnosticEngine& diags);
+                                          DiagnosticEngine& diags, bool visibleStates = false);
 
 // RoboTool's spelling of an element's name: the package `a::b` as `a_b`, then `::Name`.
 std::string roboToolName(const sema::Model& model, const ast::Decl& element);

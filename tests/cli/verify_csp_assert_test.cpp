@@ -282,3 +282,45 @@ csp-end
 }
 
 }  // namespace
+
+namespace {
+
+// VS_O__, the visible-states variant: entering a state is `…::S::entered` once its entry action
+// and its inner initial state's are done, innermost first; hiding those events gives O__ back.
+TEST(VerifyCspAssert, VisibleStatesShowEachStateEntered) {
+  const char* model = R"(package p
+stm S {
+  event a
+  event b
+  initial i
+  state A {
+    entry a
+    initial j
+    state B { }
+    transition u { from j to B }
+  }
+  state C { }
+  final F
+  transition t0 { from i to A }
+  transition t1 { from A to C trigger b }
+  transition t2 { from C to F }
+}
+)";
+  const char* asserts = R"(untimed csp V csp-begin
+assert p::S::VS_O__(0) :[has trace]: <p::S::a.out, p::S::A::B::entered, p::S::A::entered, p::S::b.in, p::S::C::entered, p::S::F::entered, p::S::terminate>
+assert p::S::VS_O__(0) :[has trace]: <p::S::a.out, p::S::A::entered>
+assert p::S::VS_O__(0) \ {| p::S::A::entered, p::S::A::B::entered, p::S::C::entered, p::S::F::entered |} [FD= p::S::O__(0)
+assert p::S::O__(0) [FD= p::S::VS_O__(0) \ {| p::S::A::entered, p::S::A::B::entered, p::S::C::entered, p::S::F::entered |}
+assert p::S::VS_O__(0) :[has trace]: <p::S::a.out, p::S::Nope::entered>
+csp-end
+)";
+  TempProject p(Files{{"m.rct", model}, {"m.assertions", asserts}}, "rc-csp-assert");
+  auto j = verifyJson(p.path());
+  EXPECT_EQ(entry(j, "V#1")["verdict"], "holds") << entry(j, "V#1").dump(2);
+  EXPECT_EQ(entry(j, "V#2")["verdict"], "fails") << "B is entered before A";
+  EXPECT_EQ(entry(j, "V#3")["verdict"], "holds") << entry(j, "V#3").dump(2);
+  EXPECT_EQ(entry(j, "V#4")["verdict"], "holds") << entry(j, "V#4").dump(2);
+  EXPECT_EQ(entry(j, "V#5")["verdict"], "error") << "no state Nope: " << entry(j, "V#5").dump(2);
+}
+
+}  // namespace
