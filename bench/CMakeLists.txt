@@ -15,3 +15,7 @@ target_link_libraries(bench_semantics PRIVATE rc_semantics benchmark::benchmark)
 add_executable(bench_refinement refinement_bench.cpp)
 target_include_directories(bench_refinement PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_refinement PRIVATE rc_check benchmark::benchmark)
+
+add_executable(bench_sim sim_bench.cpp)
+target_include_directories(bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_sim PRIVATE rc_sim benchmark::benchmark)

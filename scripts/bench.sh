@@ -49,5 +49,16 @@ for b in data["benchmarks"]:
           f"{rate/1e6:.2f} M pairs/s per CPU-s (target >= 1 M: {rate/1e6:.2f}x the target), "
           f"{b['bytes_per_pair']:.1f} B/pair")
 PY
-rm -f "$out"
+"$build/bench/bench_sim" --benchmark_format=json --benchmark_min_time=0.5 >"$out"
+python3 - "$out" <<'PY'
+import json, sys
+data = json.load(open(sys.argv[1]))
+print("simulator: simulated seconds per wall-clock second (10 physics sub-steps per 100 ms cycle)")
+for b in data["benchmarks"]:
+    f = b["realtime_factor"]
+    extra = f", {b['robot_realtime_factor']:.0f} robot-seconds/s" if b["robots"] > 1 else ""
+    aim = f"   (aim >= 5000x: {f/5000:.2f}x the aim)" if b["robots"] == 1 else ""
+    print(f"  {int(b['robots'])} robot{'s' if b['robots'] > 1 else ''}: {f:.0f}x real time{extra}{aim}")
+PY
 scripts/bench-case-study.sh "$build/src/cli/robochart"
+rm -f "$out"
