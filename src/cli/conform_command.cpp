@@ -105,6 +105,7 @@ int runConform(const ConformOptions& opt) {
     if (!r.conforms) {
       j["rejected"] = {{"event", r.rejected}, {"line", trace[r.accepted].line}};
       j["allowed"] = r.allowed;
+      j["allowedInputs"] = r.allowedInputs;
       j["configuration"] = configurationJson(r.configuration);
     }
     std::cout << j.dump(2) << "\n";
@@ -146,7 +147,9 @@ int runConform(const ConformOptions& opt) {
              "({}, timed semantics, {})\n",
              opt.traceFile, bad.line, bad.event, r.accepted, r.accepted == 1 ? "" : "s", built.system->elementName(),
              values);
-  fmt::print("  the model allows there: {}{}\n", r.allowed.empty() ? "nothing" : fmt::format("{}", fmt::join(r.allowed, ", ")),
+  std::vector<std::string> allowed = r.allowed;
+  for (const auto& input : r.allowedInputs) allowed.push_back(input + ".<any value>");
+  fmt::print("  the model allows there: {}{}\n", allowed.empty() ? "nothing" : fmt::format("{}", fmt::join(allowed, ", ")),
              r.allowedTruncated ? ", …" : "");
   fmt::print("  configuration there{}:\n", r.statesAtEnd > 1 ? fmt::format(" (one of {} possible)", r.statesAtEnd) : "");
   for (const auto& m : r.configuration) fmt::print("    {}\n", configurationLine(m));

@@ -70,11 +70,13 @@ ReplayResult replayTrace(RoboChartSystem& system, const std::vector<std::string>
   // they are offered for every value).
   std::set<std::string> allowed;
   system.setReplayEvent("");
+  system.takeSkippedInputs();
   for (const std::string& s : current)
     system.forEachSuccessor(s, [&](check::Label label, std::string_view) {
       if (label == check::kTau) return;
       allowed.insert(label == check::kTick ? std::string("✓") : std::string(system.eventName(label)));
     });
+  result.allowedInputs = system.takeSkippedInputs();
   for (const auto& a : allowed) {
     if (result.allowed.size() == 50) {
       result.allowedTruncated = true;

@@ -24,6 +24,8 @@ struct ReplayResult {
   std::string rejected;             // the first event not allowed (empty when conforming)
   std::vector<std::string> allowed; // the visible events allowed after the accepted prefix (sorted, at most 50)
   bool allowedTruncated = false;
+  // Inputs allowed there with any value of an infinite type (`pkg::Mod::odometer.in`).
+  std::vector<std::string> allowedInputs;
   // The configuration of one state the system can be in after the accepted prefix.
   std::vector<MachineConfiguration> configuration;
   std::size_t statesAtEnd = 0;      // how many states the system can be in there

@@ -5,6 +5,7 @@
 // progress, semantics.md §6.1 and §9).
 #include "semantics/system.h"
 
+#include <set>
 #include <unordered_map>
 
 #include <algorithm>
@@ -119,6 +120,11 @@ class System final : public RoboChartSystem {
   }
   const std::optional<std::string>& runtimeError() const override { return stepper_.error(); }
   void setReplayEvent(std::string_view event) override { replay_.assign(event); }
+  std::vector<std::string> takeSkippedInputs() override {
+    std::vector<std::string> out(skippedInputs_.begin(), skippedInputs_.end());
+    skippedInputs_.clear();
+    return out;
+  }
   std::vector<std::string> channelNames() const override {
     std::vector<std::string> out;
     for (const Channel& c : s_->channels) out.push_back(c.name);
@@ -182,6 +188,7 @@ class System final : public RoboChartSystem {
   mutable std::vector<std::string> names_;
   mutable std::unordered_map<std::string, std::uint32_t> dynamicIds_;
   std::string replay_;  // setReplayEvent
+  std::set<std::string> skippedInputs_;  // takeSkippedInputs
   // A deferred input completed with `value` into a copy of `next` (combined_ is left alone).
   Config deferredNext_;
   // The value the replayed event gives a deferred visible input on `channel`, if it is one.
@@ -368,7 +375,13 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
     for (const Binding& b : *bindings) {
       std::optional<Value> value;
       switch (b.kind) {
-        case Binding::Kind::Visible: value = replayValue(b.channel); break;
+        case Binding::Kind::Visible:
+          value = replayValue(b.channel);
+          if (!value) {
+            const Channel& ch = s_->channels[b.channel];
+            skippedInputs_.insert(ch.name + (ch.directional ? ".in" : ""));
+          }
+          break;
         case Binding::Kind::AsyncReceive:
           if (c.buffers[b.buffer]) value = *c.buffers[b.buffer];
           break;

@@ -66,6 +66,10 @@ class RoboChartSystem : public check::TransitionSystem {
   // channels included, for messages about a name that is none of them.
   virtual std::vector<std::string> channelNames() const = 0;
 
+  // The visible inputs (`pkg::Mod::odometer.in`) that successors since the last call did not
+  // include because no replayed event gave their value (concrete domain); then forgets them.
+  virtual std::vector<std::string> takeSkippedInputs() = 0;
+
   // The element this system is the semantics of, and its RoboTool name (`pkg::Stm`).
   virtual const ast::Decl& element() const = 0;
   virtual const std::string& elementName() const = 0;

@@ -132,6 +132,15 @@ TEST(Conform, ExplorationRobotWithRealOdometerReadings) {
   EXPECT_EQ(left.status, 1) << left.output;
   EXPECT_NE(left.output.find("d0 = 0.37"), std::string::npos) << left.output;
   EXPECT_NE(left.output.find("Searching::Avoiding"), std::string::npos) << left.output;
+  // A reading a cycle late: the zero deadline stops time; the model waits for any reading.
+  TempProject q(Files{{"late.trace", prefix + "MoveForwardCall\ntock\n" + prefix +
+                                         "obstacle.in.ExplorationRobot_Loc_left\ntock\n"}},
+                "rc-conform-late");
+  auto late = runRobochart(args + q.path() + "/late.trace");
+  EXPECT_EQ(late.status, 1) << late.output;
+  EXPECT_NE(late.output.find("the model allows there: ExplorationRobot::VCModule::odometer.in.<any value>"),
+            std::string::npos)
+      << late.output;
 }
 
 TEST(Conform, JsonNamesTheRejectedEventAndItsLine) {
