@@ -244,5 +244,36 @@ module M {
   EXPECT_FALSE(t.count("P::M::out.out.2")) << "the write comes first";
 }
 
+// A defined operation called from the during action of a composite state cannot run beside the
+// inner states on the one frame stack: the build says so (a warning naming the state), rather
+// than let a verdict silently miss behaviours. A simple state's during action is fine.
+TEST(Limits, OperationCalledFromACompositeDuringActionIsWarned) {
+  auto warnings = [](const std::string& stateBody) {
+    auto b = build(R"(package P
+interface I { op() }
+operation op() { initial i final f transition t { from i to f action wait(1) } }
+controller C {
+  opref o = op
+  stm S {
+    requires I
+    initial i
+    state A {
+      during op()
+      )" + stateBody + R"(
+    }
+    transition t0 { from i to A }
+  }
+}
+)", "P::C", true);
+    EXPECT_TRUE(b.system) << b.errors;
+    int n = 0;
+    for (const auto& d : b.project->diags.all())
+      if (d.code == "SEMDURINGOP") ++n;
+    return n;
+  };
+  EXPECT_EQ(warnings("initial j state B { } transition u { from j to B }"), 1);
+  EXPECT_EQ(warnings(""), 0);
+}
+
 }  // namespace
 }  // namespace rc::semantics::testing
