@@ -14,6 +14,7 @@ void addFormatCommand(CLI::App& app, Action& run);
 void addVerifyCommand(CLI::App& app, Action& run);
 void addExploreCommand(CLI::App& app, Action& run);
 void addAnimateCommand(CLI::App& app, Action& run);
+void addGenerateCommand(CLI::App& app, Action& run);
 void addConformCommand(CLI::App& app, Action& run);
 
 // Exit statuses shared by the commands (decisions.md §2).

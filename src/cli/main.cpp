@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   rc::cli::addVerifyCommand(app, run);
   rc::cli::addExploreCommand(app, run);
   rc::cli::addAnimateCommand(app, run);
+  rc::cli::addGenerateCommand(app, run);
   rc::cli::addConformCommand(app, run);
   try {
     app.parse(argc, argv);

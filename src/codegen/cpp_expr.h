@@ -1,0 +1,52 @@
+// RoboChart expressions of one machine or operation definition as C++ expressions (native
+// types). Names become members of the generated class (`v_x` variables, `p_x` parameters),
+// constants their values, `since(C)` / `sinceEntry(S)` the runtime's clock reads.
+#pragma once
+
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sema/model.h"
+#include "semantics/instantiation.h"
+#include "semantics/machine_def.h"
+#include "semantics/system_build.h"
+#include "syntax/diagnostics.h"
+
+namespace rc::codegen {
+
+// Everything an expression of one definition, run by one machine instance, can refer to.
+struct DefScope {
+  const sema::Model& model;
+  const semantics::MachineDef& def;
+  const semantics::Structure& structure;
+  const semantics::Instantiation& values;  // constants' values
+  const ast::Decl* instanceReference;      // the sref of the instance (per-instance constants)
+  // An operation: the frames that call it, nearest first, while each has one caller — the
+  // definition and the C++ path to it (`caller_->`, `caller_->caller_->`).
+  std::vector<std::pair<const semantics::MachineDef*, std::string>> callers;
+  DiagnosticEngine& diags;
+  bool& ok;
+  std::set<const ast::FunctionDecl*>& functions;  // uninterpreted functions called
+  bool exact;                                     // --types exact: bounded, saturating numbers
+  const semantics::ValueDomain& bounds;           // the finite types' ranges (exact mode)
+};
+
+// Exact mode: the range of a numeric type ("lo, hi" as C++ literals); empty otherwise.
+std::string exactRange(DefScope& scope, const sema::Type* type);
+
+// Reports that `what` cannot be generated yet (an error at `range`) and returns a placeholder.
+std::string unsupported(DefScope& scope, SourceRange range, const std::string& what);
+
+// A C++ expression whose type is the C++ type of the expression's RoboChart type.
+std::string emitExpr(DefScope& scope, const ast::Expr& e);
+
+// The same converted to `target` (numeric conversions are explicit, for -Wconversion-free code).
+std::string emitExprAs(DefScope& scope, const ast::Expr& e, const sema::Type* target);
+
+// The member a variable name denotes (`v_x`, `p_x`, the calling machine's `caller_->v_x`, a
+// shared `ch_.sharedK`) and its type; a placeholder after a diagnostic.
+std::string emitVariable(DefScope& scope, const ast::QualifiedName& name, const sema::Type** type);
+
+}  // namespace rc::codegen

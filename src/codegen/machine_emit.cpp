@@ -1,0 +1,567 @@
+// One class per (machine instance, definition) pair: the definition's static tables for the
+// runtime (robochart/machine.h) and the hooks — guards, assignments, communications — as
+// switches over transition and instruction indices. Bindings of events are resolved here, per
+// instance, so a communication is one direct access to a channel.
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "codegen/cpp_expr.h"
+#include "codegen/cpp_names.h"
+#include "codegen/cpp_types.h"
+#include "codegen/machine_tables.h"
+#include "codegen/module_plan.h"
+
+namespace rc::codegen {
+
+using namespace semantics;
+
+namespace {
+
+std::vector<int> reachableDefs(const Structure& s, int def) {
+  std::vector<int> out{def};
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (const Instr& in : s.defs[out[i]]->code)
+      if (in.op == OpCode::CallDefined && std::find(out.begin(), out.end(), in.operation) == out.end())
+        out.push_back(in.operation);
+  return out;
+}
+
+std::string str(int n) { return std::to_string(n); }
+
+// Writes one definition's class for one instance.
+class DefEmitter {
+ public:
+  // `callers`: per definition of the instance, the definitions that call it.
+  DefEmitter(ModulePlan& plan, int instance, int defIndex, std::set<const ast::FunctionDecl*>& functions,
+             const std::map<int, std::set<int>>& callers)
+      : plan_(plan),
+        instance_(instance),
+        def_(*plan.structure.defs[defIndex]),
+        scope_{plan.model, def_, plan.structure, plan.values, plan.structure.instances[instance].reference,
+               callerChain(plan, defIndex, callers), plan.diags, plan.ok, functions, plan.exact, *plan.bounds},
+        cls_(defClassName(plan, instance, defIndex)),
+        callers_(&callers) {
+    auto it = callers.find(defIndex);
+    if (it != callers.end() && it->second.size() == 1) uniqueCaller_ = *it->second.begin();
+  }
+
+  // The nearest callers of `def` while each level has exactly one.
+  static std::vector<std::pair<const MachineDef*, std::string>> callerChain(const ModulePlan& plan, int def,
+                                                                            const std::map<int, std::set<int>>& callers) {
+    std::vector<std::pair<const MachineDef*, std::string>> chain;
+    std::string path;
+    std::set<int> seen{def};
+    for (auto it = callers.find(def); it != callers.end() && it->second.size() == 1; it = callers.find(def)) {
+      def = *it->second.begin();
+      if (!seen.insert(def).second) break;
+      path += "caller_->";
+      chain.emplace_back(plan.structure.defs[def].get(), path);
+    }
+    return chain;
+  }
+
+  void emit(std::string& out) {
+    emitTables(out);
+    std::string hooks = hookBodies();
+    std::string helpers = channelHelpers();
+    const std::string inst = "Inst_" + plan_.instanceIds[instance_];
+    out += "// " + std::string(def_.isOperation ? "Operation " : "StateMachine ") + def_.name + " (as run by " +
+           plan_.structure.instances[instance_].name + ")\n";
+    out += "class " + cls_ + " final : public robochart::Behaviour {\n public:\n";
+    out += "  " + cls_ + "(Channels& ch, " + inst + "& self)\n      : robochart::Behaviour(kInfo_" + cls_ +
+           ", during_, deadlines_, clocks_, entryClocks_), ch_(ch), self_(self) {}\n";
+    for (std::size_t i = 0; i < def_.variables.size(); ++i) {
+      std::string t = cppType(plan_.model, def_.variableTypes[i], plan_.exact);
+      if (t.empty() || t == "robochart::Signal") {
+        unsupported(scope_, def_.variables[i]->range, "variables of type " + sema::typeToString(def_.variableTypes[i]));
+        continue;
+      }
+      out += "  " + t + " v_" + identifier(def_.variables[i]->name.text) + "{};\n";
+    }
+    for (std::size_t i = 0; i < def_.params.size(); ++i) {
+      std::string t = cppType(plan_.model, def_.paramTypes[i], plan_.exact);
+      if (t.empty() || t == "robochart::Signal") {
+        unsupported(scope_, def_.params[i]->range, "parameters of type " + sema::typeToString(def_.paramTypes[i]));
+        continue;
+      }
+      out += "  " + t + " p_" + identifier(def_.params[i]->name.text) + "{};\n";
+    }
+    out += hooks;
+    out += "\n private:\n" + helpers;
+    out += "  [[maybe_unused]] Channels& ch_;\n  [[maybe_unused]] " + inst + "& self_;\n";
+    if (uniqueCaller_ >= 0)
+      out += " public:\n  // The frame that called this operation (set by its call(); an operation reads its caller's variables).\n  " +
+             defClassName(plan_, instance_, uniqueCaller_) + "* caller_ = nullptr;\n";
+    out += "  robochart::Thread during_[" + str(std::max(1, def_.maxDepth)) + "];\n";
+    out += "  std::int64_t deadlines_[" + str(std::max(1, def_.deadlineSlots)) + "] = {};\n";
+    out += "  std::int64_t clocks_[" + str(std::max<int>(1, static_cast<int>(def_.clocks.size()))) + "] = {};\n";
+    out += "  std::int64_t entryClocks_[" + str(std::max(1, def_.maxDepth)) + "] = {};\n";
+    out += "};\n\n";
+  }
+
+  // `robochart::Behaviour* C::call(int pc)`, defined once the holder struct is complete.
+  std::string callDefinition() {
+    std::string body;
+    for (std::size_t pc = 0; pc < def_.code.size(); ++pc) {
+      const Instr& in = def_.code[pc];
+      if (in.op != OpCode::CallDefined) continue;
+      const MachineDef& op = *plan_.structure.defs[in.operation];
+      std::string member = "self_.op" + str(in.operation);
+      body += "    case " + str(static_cast<int>(pc)) + ": {\n";
+      // Arguments are evaluated in the caller before the operation frame starts.
+      for (std::size_t a = 0; a < in.args.size() && a < op.params.size(); ++a)
+        body += "      auto a" + str(static_cast<int>(a)) + " = " + emitExprAs(scope_, *in.args[a], op.paramTypes[a]) + ";\n";
+      for (std::size_t a = 0; a < in.args.size() && a < op.params.size(); ++a)
+        body += "      " + member + ".p_" + identifier(op.params[a]->name.text) + " = a" + str(static_cast<int>(a)) + ";\n";
+      if (callers_->count(in.operation) && callers_->at(in.operation).size() == 1)
+        body += "      " + member + ".caller_ = this;\n";
+      body += "      return &" + member + ";\n    }\n";
+    }
+    return "inline robochart::Behaviour* " + cls_ + "::call(int pc) {\n  switch (pc) {\n" + body +
+           "    default: break;\n  }\n  return nullptr;\n}\n\n";
+  }
+
+ private:
+  void emitTables(std::string& out) {
+    std::vector<int> sync;
+    for (std::size_t e = 0; e < def_.events.size(); ++e) sync.push_back(syncConnection(static_cast<int>(e)));
+    emitDefTables(def_, cls_, sync, out);
+  }
+
+  std::string eventType(int event) {
+    const sema::Type* t = def_.events[event].type;
+    std::string c = cppType(plan_.model, t, plan_.exact);
+    if (c.empty()) {
+      unsupported(scope_, def_.events[event].decl ? def_.events[event].decl->range : def_.decl->range,
+                  "events of type " + sema::typeToString(t));
+      return "robochart::Signal";
+    }
+    return c;
+  }
+
+  // `v = static_cast<T>(value);` for an input variable.
+  std::string storeInput(const ast::QualifiedName* var, const std::string& value) {
+    if (!var) return "";
+    const sema::Type* type = nullptr;
+    std::string lhs = emitVariable(scope_, *var, &type);
+    std::string cpp = cppType(plan_.model, type, plan_.exact);
+    return lhs + " = " + (isNumeric(type) && !plan_.exact ? "static_cast<" + cpp + ">(" + value + ")" : value) + ";";
+  }
+
+  std::string outputValue(int event, const ast::Expr* value) {
+    if (!value) return "robochart::Signal{}";
+    const sema::Type* t = def_.events[event].type;
+    return emitExprAs(scope_, *value, t);
+  }
+
+  std::string hookBodies() {
+    std::string guard, deadline, trigger, assign, test, amount, communicate;
+    for (std::size_t i = 0; i < def_.transitions.size(); ++i) {
+      const Transition& t = def_.transitions[i];
+      const std::string c = "    case " + str(static_cast<int>(i)) + ": ";
+      if (t.condition && !t.conditionElse && !t.conditionReadsInput)
+        guard += c + "return " + emitExpr(scope_, *t.condition) + ";\n";
+      if (t.deadline) deadline += c + "return static_cast<std::int64_t>(" + emitExpr(scope_, *t.deadline) + ");\n";
+      switch (t.trigger) {
+        case TriggerKind::None: break;
+        case TriggerKind::Plain:
+        case TriggerKind::Input: {
+          used_[t.event] |= 1;
+          const std::string type = eventType(t.event);
+          std::string accept = "[](const " + type + "&) { return true; }";
+          if (t.conditionReadsInput && t.condition && t.inputVar) {
+            // The condition is a predicate on the received value: try it with the value stored,
+            // put the old value back, and take the input only when it holds.
+            const sema::Type* vt = nullptr;
+            const std::string var = emitVariable(scope_, *t.inputVar, &vt);
+            accept = "[&](const " + type + "& value) {\n        const auto saved = " + var + ";\n        " +
+                     storeInput(t.inputVar, "value") + "\n        const bool holds = " + emitExpr(scope_, *t.condition) +
+                     ";\n        " + var + " = saved;\n        return holds;\n      }";
+          }
+          trigger += c + "{\n      " + type + " value{};\n      if (!receive_" + eventId(t.event) + "(value, " + accept +
+                     ")) return false;\n      " + storeInput(t.inputVar, "value") + "\n      return true;\n    }\n";
+          break;
+        }
+        case TriggerKind::Output:
+          used_[t.event] |= 2;
+          trigger += c + "return send_" + eventId(t.event) + "(" + outputValue(t.event, t.value) + ");\n";
+          break;
+        case TriggerKind::Sync:
+          unsupported(scope_, t.decl->range, "a trigger with a fixed value (`e.v`)");
+          break;
+      }
+    }
+    for (std::size_t pc = 0; pc < def_.code.size(); ++pc) {
+      const Instr& in = def_.code[pc];
+      const std::string c = "    case " + str(static_cast<int>(pc)) + ": ";
+      switch (in.op) {
+        case OpCode::Assign: {
+          if (!in.lhs->selectors.empty()) {
+            unsupported(scope_, in.range, "assignments to fields or elements");
+            break;
+          }
+          const sema::Type* type = nullptr;
+          std::string lhs = emitVariable(scope_, in.lhs->base, &type);
+          const std::string range = isNumeric(type) ? exactRange(scope_, type) : std::string();
+          const std::string seen = visibleWrite(lhs);
+          if (range.empty()) {
+            assign += c + "{\n      " + lhs + " = " + emitExprAs(scope_, *in.expr, type) + ";\n" + seen +
+                      "      return true;\n    }\n";
+          } else {  // exact: a value outside the variable's type blocks the statement
+            assign += c + "{\n      const std::int64_t value = " + emitExpr(scope_, *in.expr) +
+                      ";\n      if (!robochart::exact::fits(value, " + range + ")) return false;\n      " + lhs +
+                      " = value;\n" + seen + "      return true;\n    }\n";
+          }
+          break;
+        }
+        case OpCode::JumpIfFalse:
+          test += c + "return " + emitExpr(scope_, *in.expr) + ";\n";
+          break;
+        case OpCode::Wait:
+          if (!isNumeric(plan_.model.typeOf(*in.expr))) {
+            // A choice of durations: the semantics allows each; the code takes the shortest.
+            std::string shortest = shortestDuration(*in.expr);
+            if (shortest.empty()) {
+              unsupported(scope_, in.range, "this set of durations in a wait");
+              break;
+            }
+            amount += c + "return static_cast<std::int64_t>(" + shortest + ");\n";
+            break;
+          }
+          amount += c + "return static_cast<std::int64_t>(" + emitExpr(scope_, *in.expr) + ");\n";
+          break;
+        case OpCode::DeadlineBegin:
+          if (!isNumeric(plan_.model.typeOf(*in.expr))) {
+            unsupported(scope_, in.range, "a wait or deadline that is not a number");
+            break;
+          }
+          amount += c + "return static_cast<std::int64_t>(" + emitExpr(scope_, *in.expr) + ");\n";
+          break;
+        case OpCode::Output:
+          used_[in.event] |= 2;
+          communicate += c + "return send_" + eventId(in.event) + "(" + outputValue(in.event, in.expr) + ");\n";
+          break;
+        case OpCode::Input: {
+          used_[in.event] |= 1;
+          const std::string type = eventType(in.event);
+          communicate += c + "{\n      " + type + " value{};\n      if (!receive_" + eventId(in.event) + "(value, [](const " +
+                         type + "&) { return true; })) return false;\n      " + storeInput(in.inputVar, "value") +
+                         "\n      return true;\n    }\n";
+          break;
+        }
+        case OpCode::CallUndefined:
+          communicate += c + "{\n" + platformCall(in) + "      return true;\n    }\n";
+          break;
+        default:  // CallDefined: call(), written once the holder struct is complete
+          break;
+      }
+    }
+    auto hook = [](const std::string& signature, const std::string& var, const std::string& cases,
+                   const std::string& fallback) {
+      return "  " + signature + " override {\n    switch (" + var + ") {\n" + cases +
+             "    default: break;\n    }\n    " + fallback + "\n  }\n";
+    };
+    std::string out = "  void resetVariables() override {\n" + resetBody() + "  }\n";
+    out += hook("bool guard(int t)", "t", guard, "return true;");
+    out += hook("std::int64_t deadlineOf(int t)", "t", deadline, "return 0;");
+    out += hook("bool trigger(int t)", "t", trigger, "return true;");
+    out += hook("bool assign(int pc)", "pc", assign, "return true;");
+    out += hook("bool test(int pc)", "pc", test, "return true;");
+    out += hook("std::int64_t amount(int pc)", "pc", amount, "return 0;");
+    out += hook("bool communicate(int pc)", "pc", communicate, "return true;");
+    out += "  robochart::Behaviour* call(int pc) override;\n";
+    out += syncHooks();
+    return out;
+  }
+
+  // deliver() / outputValue() for the communications on synchronous connections.
+  std::string syncHooks() {
+    std::string deliver, give;
+    auto isSync = [&](int event) { return event >= 0 && syncConnection(event) >= 0; };
+    for (std::size_t i = 0; i < def_.transitions.size(); ++i) {
+      const Transition& t = def_.transitions[i];
+      if (!isSync(t.event) || t.trigger == TriggerKind::None) continue;
+      const std::string type = eventType(t.event);
+      const std::string c = "      case " + str(static_cast<int>(i)) + ": ";
+      if (t.trigger == TriggerKind::Input || t.trigger == TriggerKind::Plain)
+        deliver += c + "{\n        const " + type + "& value = *static_cast<const " + type + "*>(given);\n        (void)value;\n        " +
+                   storeInput(t.inputVar, "value") + "\n        return;\n      }\n";
+      if (t.trigger == TriggerKind::Output)
+        give += c + "*static_cast<" + type + "*>(out) = " + outputValue(t.event, t.value) + ";\n        return;\n";
+    }
+    std::string deliverCode, giveCode;
+    for (std::size_t pc = 0; pc < def_.code.size(); ++pc) {
+      const Instr& in = def_.code[pc];
+      if ((in.op != OpCode::Input && in.op != OpCode::Output) || !isSync(in.event)) continue;
+      const std::string type = eventType(in.event);
+      const std::string c = "      case " + str(static_cast<int>(pc)) + ": ";
+      if (in.op == OpCode::Input)
+        deliverCode += c + "{\n        const " + type + "& value = *static_cast<const " + type + "*>(given);\n        (void)value;\n        " +
+                       storeInput(in.inputVar, "value") + "\n        return;\n      }\n";
+      else
+        giveCode += c + "*static_cast<" + type + "*>(out) = " + outputValue(in.event, in.expr) + ";\n        return;\n";
+    }
+    if (deliver.empty() && give.empty() && deliverCode.empty() && giveCode.empty()) return "";
+    auto hook = [](const std::string& sig, const std::string& transitions, const std::string& code) {
+      return "  " + sig + " override {\n    if (kind == 0) {\n      switch (index) {\n" + transitions +
+             "      default: break;\n      }\n    } else {\n      switch (index) {\n" + code +
+             "      default: break;\n      }\n    }\n  }\n";
+    };
+    return hook("void deliver(int kind, int index, [[maybe_unused]] const void* given)", deliver, deliverCode) +
+           hook("void outputValue(int kind, int index, [[maybe_unused]] void* out)", give, giveCode);
+  }
+
+  // A write to a variable the module's platform provides is a visible `M::set_x.v` event.
+  std::string visibleWrite(const std::string& lhs) {
+    const std::string prefix = "ch_.shared";
+    if (lhs.compare(0, prefix.size(), prefix) != 0) return "";
+    const std::size_t slot = std::stoul(lhs.substr(prefix.size()));
+    const auto& channels = plan_.structure.setChannels;
+    if (slot >= channels.size() || channels[slot] < 0) return "";
+    const ChannelPlan& ch = plan_.channels[static_cast<std::size_t>(channels[slot])];
+    return "      {\n        robochart::EventText e(" + stringLiteral(ch.name) + ");\n        robochart::appendValue(e, " +
+           lhs + ");\n        ch_.trace->record(e);\n      }\n";
+  }
+
+  // The smallest duration of `wait([a, b])`, `wait({a, b, c})` or `wait({a to b})`; empty otherwise.
+  std::string shortestDuration(const ast::Expr& e) {
+    using ast::ExprKind;
+    if (e.kind == ExprKind::Paren) return shortestDuration(*e.ops[0]);
+    auto number = [&](const ast::Expr& x) { return "static_cast<std::int64_t>(" + emitExpr(scope_, x) + ")"; };
+    if (e.kind == ExprKind::Interval && e.ops.size() == 2)
+      return e.leftClosed ? number(*e.ops[0]) : "(" + number(*e.ops[0]) + " + 1)";
+    if (e.kind == ExprKind::SetRange && e.ops.size() == 2) return number(*e.ops[0]);
+    if (e.kind == ExprKind::SetLit && !e.ops.empty()) {
+      std::string out = "std::min<std::int64_t>({";
+      for (std::size_t i = 0; i < e.ops.size(); ++i) out += (i ? ", " : "") + number(*e.ops[i]);
+      return out + "})";
+    }
+    return {};
+  }
+
+  std::string resetBody() {
+    std::string out;
+    for (std::size_t i = 0; i < def_.variables.size(); ++i) {
+      std::string d = defaultLiteral(plan_.model, def_.variableTypes[i], plan_.exact);
+      if (d.empty()) continue;
+      out += "    v_" + identifier(def_.variables[i]->name.text) + " = " + d + ";\n";
+    }
+    // Initialisers run in declaration order when the machine starts.
+    for (std::size_t i = 0; i < def_.variables.size(); ++i)
+      if (def_.variables[i]->init)
+        out += "    v_" + identifier(def_.variables[i]->name.text) + " = " +
+               emitExprAs(scope_, *def_.variables[i]->init, def_.variableTypes[i]) + ";\n";
+    return out;
+  }
+
+  std::string eventId(int event) { return identifier(def_.events[event].name); }
+
+  std::string platformCall(const Instr& in) {
+    const CallEvent& call = def_.calls[in.event];
+    std::string out;
+    std::vector<std::string> args;
+    for (std::size_t a = 0; a < in.args.size(); ++a) {
+      const sema::Type* t = a < call.params.size() ? call.params[a] : nullptr;
+      std::string name = concat({"a", str(static_cast<int>(a))});
+      out += "      auto " + name + " = " + emitExprAs(scope_, *in.args[a], t) + ";\n";
+      args.push_back(name);
+    }
+    const auto& calls = plan_.structure.instances[instance_].calls;
+    auto it = calls.find(call.name);
+    if (it == calls.end()) return out;  // not visible: the call is an internal step
+    ChannelPlan& ch = plan_.channels[it->second];
+    out += "      robochart::EventText e(" + stringLiteral(ch.name) + ");\n";
+    for (const auto& a : args) out += "      robochart::appendValue(e, " + a + ");\n";
+    out += "      ch_.trace->record(e);\n      ch_.platform->" + ch.operation + "(";
+    for (std::size_t a = 0; a < args.size(); ++a) out += (a ? ", " : "") + args[a];
+    out += ");\n";
+    return out;
+  }
+
+  // receive_e / send_e: the bindings of the event in this instance, first that can act.
+  std::string channelHelpers() {
+    std::string out;
+    const auto& events = plan_.structure.instances[instance_].events;
+    for (const auto& [event, how] : used_) {
+      const std::string type = eventType(event);
+      const std::string& name = def_.events[event].name;
+      auto it = events.find(name);
+      static const std::vector<Binding> none;
+      const std::vector<Binding>& bindings = it == events.end() ? none : it->second;
+      auto convert = [&](const std::string& v) {
+        return isNumeric(def_.events[event].type) && !plan_.exact ? "static_cast<" + type + ">(" + v + ")" : v;
+      };
+      if (how & 1) {
+        // `accept` says whether the receiving transition takes this value (a condition on it).
+        out += "  template <typename Accept>\n  bool receive_" + eventId(event) + "(" + type +
+               "& value, [[maybe_unused]] Accept accept) {\n";
+        bool any = false;
+        for (const Binding& b : bindings) {
+          switch (b.kind) {
+            case Binding::Kind::Visible: {
+              ChannelPlan& ch = plan_.channels[b.channel];
+              ch.input = true;
+              // Empty buffer: the machine is ready, so the platform is asked again (it may have
+              // more than one reading per cycle, e.g. an odometer read on demand).
+              out += "    if (!ch_.in_" + ch.id + ".full()) {\n      " + type + " fresh{};\n      if (ch_.platform->poll_" +
+                     identifier(ch.shortName) + "(fresh)) ch_.in_" + ch.id + ".put(fresh);\n    }\n";
+              out += "    if (ch_.in_" + ch.id + ".full() && accept(" + convert("ch_.in_" + ch.id + ".peek()") +
+                     ")) {\n      value = " + convert("ch_.in_" + ch.id + ".take()") +
+                     ";\n      robochart::EventText e(" + stringLiteral(ch.name + ".in") +
+                     ");\n      robochart::appendValue(e, value);\n      ch_.trace->record(e);\n      return true;\n    }\n";
+              any = true;
+              break;
+            }
+            case Binding::Kind::AsyncReceive:
+              out += "    if (ch_.buffer" + str(b.buffer) + ".full() && accept(" + convert("ch_.buffer" + str(b.buffer) + ".peek()") +
+                     ")) {\n      value = " +
+                     convert("ch_.buffer" + str(b.buffer) + ".take()") + ";\n      return true;\n    }\n";
+              any = true;
+              break;
+            case Binding::Kind::Hidden:
+              out += "    if (accept(" + type + "{})) {\n      value = " + type + "{};\n      return true;\n    }\n";
+              any = true;
+              break;
+            case Binding::Kind::Sync: {
+              if (!samePeerType(event, b)) break;
+              // The peer's value is looked at first, so that a condition on it can refuse it.
+              const std::string peer = "ch_.runner[" + str(b.peer) + "]", conn = str(plan_.syncIds.at(syncKey(event, b)));
+              out += "    {\n      " + type + " given{};\n      if (" + peer + "->peekOutput(" + conn +
+                     ", &given) && accept(given) && " + peer + "->takeOutput(" + conn +
+                     ", &given)) {\n        value = given;\n        return true;\n      }\n    }\n";
+              any = true;
+              break;
+            }
+            case Binding::Kind::AsyncSend:
+              break;
+          }
+        }
+        // Unconnected: the machine takes the input on its own (with the type's default value).
+        if (bindings.empty()) out += "    if (accept(" + type + "{})) {\n      value = " + type + "{};\n      return true;\n    }\n";
+        else if (!any) out += "    (void)value;\n";
+        out += "    return false;\n  }\n";
+      }
+      if (how & 2) {
+        out += "  bool send_" + eventId(event) + "(const " + type + "& value) {\n";
+        bool any = false, syncSend = false;
+        for (const Binding& b : bindings) {
+          switch (b.kind) {
+            case Binding::Kind::Visible: {
+              ChannelPlan& ch = plan_.channels[b.channel];
+              ch.output = true;
+              out += "    robochart::EventText e(" + stringLiteral(ch.name + ".out") +
+                     ");\n    robochart::appendValue(e, value);\n    ch_.trace->record(e);\n    ch_.platform->emit_" +
+                     identifier(ch.shortName) + "(value);\n    return true;\n";
+              any = true;
+              break;
+            }
+            case Binding::Kind::AsyncSend:
+              out += "    ch_.buffer" + str(b.buffer) + ".put(value);\n    return true;\n";
+              any = true;
+              break;
+            case Binding::Kind::Hidden:
+              out += "    return true;\n";
+              any = true;
+              break;
+            case Binding::Kind::Sync:
+              if (!samePeerType(event, b)) break;
+              out += "    if (ch_.runner[" + str(b.peer) + "]->offerInput(" + str(plan_.syncIds.at(syncKey(event, b))) +
+                     ", &value)) return true;\n";
+              syncSend = true;
+              break;
+            case Binding::Kind::AsyncReceive:
+              break;
+          }
+          if (any) break;
+        }
+        if (bindings.empty()) out += "    (void)value;\n    return true;\n";
+        else if (!any && !syncSend) out += "    (void)value;\n    return false;\n";
+        else if (!any) out += "    return false;\n";
+        out += "  }\n";
+      }
+    }
+    return out;
+  }
+
+  using SyncKey = std::pair<std::pair<int, std::string>, std::pair<int, std::string>>;
+  SyncKey syncKey(int event, const Binding& b) const {
+    std::pair<int, std::string> mine{instance_, def_.events[event].name}, theirs{b.peer, b.peerEvent};
+    return mine < theirs ? SyncKey{mine, theirs} : SyncKey{theirs, mine};
+  }
+
+  // The synchronous connection of this definition's event in this instance, or -1.
+  int syncConnection(int event) {
+    const auto& events = plan_.structure.instances[instance_].events;
+    auto it = events.find(def_.events[event].name);
+    if (it == events.end()) return -1;
+    for (const Binding& b : it->second)
+      if (b.kind == Binding::Kind::Sync) {
+        auto key = syncKey(event, b);
+        auto found = plan_.syncIds.find(key);
+        if (found != plan_.syncIds.end()) return found->second;
+        int id = static_cast<int>(plan_.syncIds.size());
+        plan_.syncIds.emplace(key, id);
+        return id;
+      }
+    return -1;
+  }
+
+  // Both ends of a synchronous connection exchange values of one C++ type.
+  bool samePeerType(int event, const Binding& b) {
+    const std::string mine = eventType(event);
+    const Structure& s = plan_.structure;
+    for (const auto& def : s.defs)
+      for (const MachineEvent& e : def->events)
+        if (e.name == b.peerEvent && cppType(plan_.model, e.type, plan_.exact) != mine &&
+            s.instances[b.peer].def == static_cast<int>(&def - &s.defs[0])) {
+          unsupported(scope_, def_.decl->name.range,
+                      "a synchronous connection of event '" + def_.events[event].name + "' between events of different types");
+          return false;
+        }
+    return true;
+  }
+
+  ModulePlan& plan_;
+  int instance_;
+  const MachineDef& def_;
+  DefScope scope_;
+  std::string cls_;
+  std::map<int, int> used_;  // event → 1 received, 2 sent
+  int uniqueCaller_ = -1;    // an operation with one calling definition: it
+  const std::map<int, std::set<int>>* callers_;  // per definition, the definitions that call it
+};
+
+}  // namespace
+
+std::string defClassName(const ModulePlan& plan, int instance, int def) {
+  return "Def_" + plan.instanceIds[instance] + "_" + identifier(plan.structure.defs[def]->decl->name.text) +
+         std::to_string(def);
+}
+
+void emitInstance(ModulePlan& plan, int instance, std::string& out) {
+  const std::vector<int> defs = reachableDefs(plan.structure, plan.structure.instances[instance].def);
+  const std::string inst = "Inst_" + plan.instanceIds[instance];
+  out += "struct " + inst + ";\n\n";
+  std::map<int, std::set<int>> callers;
+  for (int d : defs)
+    for (const Instr& in : plan.structure.defs[d]->code)
+      if (in.op == OpCode::CallDefined) callers[in.operation].insert(d);
+  std::string calls;
+  for (int d : defs) {
+    DefEmitter e(plan, instance, d, plan.functions, callers);
+    e.emit(out);
+    calls += e.callDefinition();
+  }
+  out += "// Machine instance " + plan.structure.instances[instance].name +
+         ": its machine and one frame for each operation it can call (no recursion).\n";
+  out += "struct " + inst + " {\n  explicit " + inst + "(Channels& ch)\n      : ";
+  for (std::size_t i = 0; i < defs.size(); ++i)
+    out += std::string(i ? ", " : "") + (i == 0 ? "machine" : "op" + str(defs[i])) + "(ch, *this)";
+  out += " {}\n";
+  for (std::size_t i = 0; i < defs.size(); ++i)
+    out += "  " + defClassName(plan, instance, defs[i]) + " " + (i == 0 ? "machine" : "op" + str(defs[i])) + ";\n";
+  out += "};\n\n" + calls;
+}
+
+}  // namespace rc::codegen

@@ -1,0 +1,707 @@
+// The execution rules of RoboChart state machines and operations in generated code: the same
+// rules as the semantics engine of the robochart tool (src/semantics/machine_step.cpp), for one
+// concrete run instead of every possible one. A machine is a stack of frames (the machine,
+// then the operations it is running); each frame runs one thing at a time on its main thread
+// (entry, exit and transition actions, which run to completion) while the during actions of
+// entered states run on their own threads and can be interrupted by any enabled transition.
+//
+// The structure of a machine (nodes, transitions, instruction lists) is a set of static tables
+// the generator writes; what depends on the model's data (guards, assignments, communications)
+// is a small set of hooks the generated class implements with switches. No heap is used: the
+// generated classes own every array.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+
+namespace robochart {
+
+inline constexpr int kNone = -1;
+
+enum class NodeKind : std::uint8_t { Initial, Junction, State, Final };
+enum class Trigger : std::uint8_t { None, Plain, Input, Output, Sync };
+enum class Op : std::uint8_t {
+  Assign, Output, Input, CallUndefined, CallDefined, Wait, Reset, JumpIfFalse, Jump,
+  DeadlineBegin, DeadlineEnd, End,
+};
+
+struct NodeInfo {
+  NodeKind kind;
+  int parent;          // enclosing composite state, kNone at the top
+  int depth;           // 0 for top-level nodes
+  int initial;         // a composite's initial node
+  int entry, during, exit;  // first instruction of each action, kNone when absent
+  int firstOutgoing, outgoingCount;  // range in DefInfo::outgoing
+  const char* path;    // "Searching::Exploring", for messages
+};
+
+struct TransitionInfo {
+  int source, target;
+  Trigger trigger;
+  bool hasCondition, conditionElse, hasDeadline;
+  int firstReset, resetCount;  // range in DefInfo::resets (clock slots)
+  int action;                 // first instruction, kNone when absent
+  int event;                  // the trigger's event (index in the definition), kNone without
+  const char* name;
+};
+
+struct InstrInfo {
+  Op op;
+  int target;  // Jump / JumpIfFalse
+  int slot;    // Reset: clock slot; DeadlineBegin/End: deadline slot
+  int event;   // Output / Input: the event (index in the definition)
+};
+
+struct DefInfo {
+  const char* name;
+  bool isOperation;
+  const NodeInfo* nodes;
+  const int* outgoing;
+  const TransitionInfo* transitions;
+  const int* resets;
+  const InstrInfo* code;
+  int topInitial;
+  int maxDepth;
+  int clockCount;
+  int deadlineSlots;
+  bool hasDuring;
+  bool usesSinceEntry;
+  std::int64_t clockCap;  // clocks saturate here, as in the semantics
+  const char* const* clockNames;
+  const bool* clockRequired;  // an operation's clock that is its caller's clock of that name
+  const int* eventSync;       // per event: its synchronous connection, kNone when it has none
+};
+
+enum class Mode : std::uint8_t { AtPseudo, Entering, Stable, Exiting, Action, Terminating, Done };
+
+struct Thread {
+  int pc = kNone;
+  std::int64_t wait = 0;  // remaining time units of a wait(n) at pc
+};
+
+// What a run reports: missed deadlines, livelocks, errors. The generated main prints them.
+class Reporter {
+ public:
+  virtual ~Reporter() = default;
+  virtual void report(const char* machine, const char* what, const char* where) = 0;
+};
+
+// One frame: a machine or an operation definition, with the hooks the generator implements.
+class Behaviour {
+ public:
+  Behaviour(const DefInfo& info, Thread* during, std::int64_t* deadlines, std::int64_t* clocks,
+            std::int64_t* entryClocks)
+      : info_(info), during_(during), deadlines_(deadlines), clocks_(clocks), entryClocks_(entryClocks) {}
+  virtual ~Behaviour() = default;
+  Behaviour(const Behaviour&) = delete;
+  Behaviour& operator=(const Behaviour&) = delete;
+
+  const DefInfo& info() const { return info_; }
+
+  // Hooks (generated). Guards and amounts read only; communicate() and trigger() do the
+  // communication (and record it) only when it can happen now and report whether it did.
+  virtual void resetVariables() = 0;           // defaults, then initialisers in order
+  virtual bool guard(int transition) = 0;      // the transition's condition
+  virtual std::int64_t deadlineOf(int transition) = 0;
+  virtual bool trigger(int transition) = 0;    // takes the trigger's communication
+  virtual bool assign(int pc) = 0;             // Assign; false: the value is outside the variable's type
+  virtual bool test(int pc) = 0;               // JumpIfFalse's condition
+  virtual std::int64_t amount(int pc) = 0;     // Wait / DeadlineBegin
+  virtual bool communicate(int pc) = 0;        // Output / Input / CallUndefined
+  virtual Behaviour* call(int pc) = 0;         // CallDefined: the operation, parameters set
+  // Synchronous connections: store the value a peer gave to transition `index` (kind 0) or the
+  // input instruction at `index` (kind 1); compute the value this machine gives.
+  virtual void deliver(int /*kind*/, int /*index*/, const void* /*value*/) {}
+  virtual void outputValue(int /*kind*/, int /*index*/, void* /*out*/) {}
+
+  // since(C) for clock slot `slot`; an operation's required clock is its caller's.
+  std::int64_t since(int slot) const {
+    const Behaviour* owner = this;
+    while (owner->below_ && owner->info_.clockRequired[slot]) {
+      const Behaviour* b = owner->below_;
+      int found = kNone;
+      for (int i = 0; i < b->info_.clockCount; ++i)
+        if (std::strcmp(b->info_.clockNames[i], owner->info_.clockNames[slot]) == 0) found = i;
+      if (found == kNone) break;
+      owner = b;
+      slot = found;
+    }
+    return owner->clocks_[slot];
+  }
+  std::int64_t sinceEntry(int depth) const { return info_.usesSinceEntry ? entryClocks_[depth] : 0; }
+
+ private:
+  friend class MachineRunner;
+  void resetClock(int slot) {
+    Behaviour* owner = this;
+    while (owner->below_ && owner->info_.clockRequired[slot]) {
+      Behaviour* b = owner->below_;
+      int found = kNone;
+      for (int i = 0; i < b->info_.clockCount; ++i)
+        if (std::strcmp(b->info_.clockNames[i], owner->info_.clockNames[slot]) == 0) found = i;
+      if (found == kNone) break;
+      owner = b;
+      slot = found;
+    }
+    owner->clocks_[slot] = 0;
+  }
+
+  const DefInfo& info_;
+  Thread* during_;
+  std::int64_t* deadlines_;
+  std::int64_t* clocks_;
+  std::int64_t* entryClocks_;
+  Behaviour* below_ = nullptr;  // the frame that called this operation
+  int leaf_ = kNone;
+  Mode mode_ = Mode::AtPseudo;
+  int transition_ = kNone;
+  int exiting_ = kNone;
+  int enterDepth_ = 0;
+  int caller_ = -1;  // the during thread (depth) of the frame below that called, or -1 (main)
+  bool transitionDeadlineReported_ = false;
+  Thread main_;
+};
+
+// Runs one machine instance: its frame stack, and the moves it makes on its own.
+class MachineRunner {
+ public:
+  static constexpr int kMaxFrames = 17;  // the semantics allows operation calls 16 deep
+
+  MachineRunner(const char* name, Behaviour& machine, Reporter& reporter)
+      : name_(name), machine_(machine), reporter_(reporter) {}
+
+  const char* name() const { return name_; }
+
+  void start() {
+    size_ = 0;
+    push(machine_, -1);
+  }
+
+  // Makes the first move possible now (innermost source first, transitions in declaration
+  // order, then during actions; see docs/codegen-library.md) and settles; false when the
+  // machine can do nothing more without new input or time passing.
+  bool step() {
+    if (failed_) return false;
+    Behaviour& f = top();
+    const DefInfo& d = f.info_;
+    switch (f.mode_) {
+      case Mode::AtPseudo: {
+        if (tryOutgoing(f, f.leaf_)) return true;
+        for (int n = d.nodes[f.leaf_].parent; n != kNone; n = d.nodes[n].parent)
+          if (d.nodes[n].depth < f.enterDepth_ && tryOutgoing(f, n)) return true;
+        break;
+      }
+      case Mode::Stable: {
+        for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent)
+          if (tryOutgoing(f, n)) return true;
+        if (d.hasDuring)
+          for (int k = 0; k < d.maxDepth; ++k)
+            if (duringMove(k)) return true;
+        break;
+      }
+      case Mode::Entering:
+      case Mode::Exiting:
+      case Mode::Action:
+        if (mainMove()) return true;
+        break;
+      case Mode::Terminating:
+      case Mode::Done:
+        break;
+    }
+    // Transitions of the frames below an operation called from a during action interrupt it.
+    for (int k = size_ - 1; k >= 1; --k) {
+      const bool calledFromDuring = stack_[k]->caller_ >= 0;
+      Behaviour& g = *stack_[k - 1];
+      if (!calledFromDuring || g.mode_ != Mode::Stable) continue;
+      for (int n = g.leaf_; n != kNone; n = g.info_.nodes[n].parent) {
+        const NodeInfo& node = g.info_.nodes[n];
+        for (int i = 0; i < node.outgoingCount; ++i) {
+          int t = g.info_.outgoing[node.firstOutgoing + i];
+          if (!enabled(g, t) || !g.trigger(t)) continue;
+          size_ = k;  // abandon the operations above g
+          fire(t);
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // Synchronous connection `conn`: a peer gives `value` (offerInput) or wants one (takeOutput).
+  // When this machine is ready for it now, the communication happens on both sides at once (one
+  // hidden step of the semantics) and this machine moves on; otherwise false.
+  bool offerInput(int conn, const void* value) { return syncMove(conn, const_cast<void*>(value), true, true); }
+  bool takeOutput(int conn, void* value) { return syncMove(conn, value, false, true); }
+  // The value takeOutput would give now, without moving (a receiver's condition on it decides).
+  bool peekOutput(int conn, void* value) { return syncMove(conn, value, false, false); }
+
+  // Is the machine waiting at its top-level final state (ready to terminate)?
+  bool terminating() const { return size_ == 1 && top().mode_ == Mode::Terminating; }
+  void finish() { top().mode_ = Mode::Done; }
+  bool done() const { return size_ == 1 && top().mode_ == Mode::Done; }
+  // Stopped by a report (blocked, operations nested too deep, an action that never ends).
+  bool failed() const { return failed_; }
+
+  // Can one time unit pass? Reports (once) a deadline that has expired: time would have to
+  // stop there (a timelock of the model), which real time cannot do.
+  bool canTock() {
+    bool ok = true;
+    for (int k = 0; k < size_; ++k) {
+      Behaviour& f = *stack_[k];
+      for (int s = 0; s < f.info_.deadlineSlots; ++s)
+        if (f.deadlines_[s] == 1) {
+          reporter_.report(name_, "missed deadline", where(f));
+          f.deadlines_[s] = 0;
+          ok = false;
+        }
+    }
+    Behaviour& f = top();
+    const DefInfo& d = f.info_;
+    switch (f.mode_) {
+      case Mode::Done:
+        return ok;
+      case Mode::Entering:
+      case Mode::Exiting:
+      case Mode::Action: {
+        if (f.main_.pc == kNone) return false;
+        Op op = d.code[f.main_.pc].op;
+        if (op == Op::Output || op == Op::Input) return ok;
+        if (op == Op::Wait) return ok && f.main_.wait > 0;
+        return false;
+      }
+      case Mode::Stable: {
+        if (d.hasDuring)
+          for (int k = 0; k < d.maxDepth; ++k) {
+            const Thread& t = f.during_[k];
+            if (t.pc == kNone) continue;
+            Op op = d.code[t.pc].op;
+            if (op == Op::CallUndefined || (op == Op::Wait && t.wait == 0)) return false;
+          }
+        if (!d.usesSinceEntry || f.transitionDeadlineReported_) return ok;
+        for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent) {
+          const NodeInfo& node = d.nodes[n];
+          for (int i = 0; i < node.outgoingCount; ++i) {
+            int t = d.outgoing[node.firstOutgoing + i];
+            if (!d.transitions[t].hasDeadline) continue;
+            if (enabled(f, t) && f.entryClocks_[d.nodes[d.transitions[t].source].depth] >= f.deadlineOf(t)) {
+              reporter_.report(name_, "missed transition deadline", d.transitions[t].name);
+              f.transitionDeadlineReported_ = true;
+              ok = false;
+            }
+          }
+        }
+        return ok;
+      }
+      case Mode::AtPseudo:
+      case Mode::Terminating:
+        return ok;
+    }
+    return ok;
+  }
+
+  // One time unit passes: clocks, deadlines and waits advance.
+  void tock() {
+    for (int k = 0; k < size_; ++k) {
+      Behaviour& f = *stack_[k];
+      const DefInfo& d = f.info_;
+      for (int c = 0; c < d.clockCount; ++c) f.clocks_[c] = std::min<std::int64_t>(f.clocks_[c] + 1, d.clockCap);
+      if (d.usesSinceEntry)
+        for (int c = 0; c < d.maxDepth; ++c)
+          f.entryClocks_[c] = std::min<std::int64_t>(f.entryClocks_[c] + 1, std::max<std::int64_t>(d.clockCap, 1));
+      for (int s = 0; s < d.deadlineSlots; ++s)
+        if (f.deadlines_[s] > 1) --f.deadlines_[s];
+    }
+    Behaviour& f = top();
+    bool resettle = false;
+    if (f.main_.pc != kNone && f.main_.wait > 0 && --f.main_.wait == 0) {
+      ++f.main_.pc;
+      resettle = true;
+    }
+    if (f.info_.hasDuring)
+      for (int k = 0; k < f.info_.maxDepth; ++k) {
+        Thread& t = f.during_[k];
+        if (t.pc != kNone && t.wait > 0 && --t.wait == 0) {
+          ++t.pc;
+          normalizeDuring(k);
+        }
+      }
+    if (resettle) settle();
+  }
+
+  // For messages and monitoring: the active state path of the machine's own frame.
+  const char* activeState() const {
+    const Behaviour& f = *stack_[0];
+    return f.leaf_ == kNone ? "" : f.info_.nodes[f.leaf_].path;
+  }
+
+ private:
+  Behaviour& top() { return *stack_[size_ - 1]; }
+  const Behaviour& top() const { return *stack_[size_ - 1]; }
+
+  const char* where(const Behaviour& f) const {
+    return f.leaf_ == kNone ? f.info_.name : f.info_.nodes[f.leaf_].path;
+  }
+
+  void push(Behaviour& f, int caller) {
+    if (size_ == kMaxFrames) {
+      reporter_.report(name_, "operation calls nest too deep", f.info_.name);
+      failed_ = true;
+      return;
+    }
+    const DefInfo& d = f.info_;
+    f.below_ = size_ > 0 ? stack_[size_ - 1] : nullptr;
+    f.caller_ = caller;
+    f.leaf_ = d.topInitial;
+    f.mode_ = Mode::AtPseudo;
+    f.transition_ = kNone;
+    f.exiting_ = kNone;
+    f.enterDepth_ = 0;
+    f.main_ = Thread{};
+    f.transitionDeadlineReported_ = false;
+    if (d.hasDuring)
+      for (int k = 0; k < d.maxDepth; ++k) f.during_[k] = Thread{};
+    for (int s = 0; s < d.deadlineSlots; ++s) f.deadlines_[s] = 0;
+    for (int c = 0; c < d.clockCount; ++c) f.clocks_[c] = 0;
+    if (d.usesSinceEntry)
+      for (int k = 0; k < d.maxDepth; ++k) f.entryClocks_[k] = 0;
+    stack_[size_++] = &f;
+    f.resetVariables();
+    settle();
+  }
+
+  bool enabled(Behaviour& f, int t) {
+    const DefInfo& d = f.info_;
+    const TransitionInfo& tr = d.transitions[t];
+    if (tr.conditionElse) {
+      const NodeInfo& src = d.nodes[tr.source];
+      for (int i = 0; i < src.outgoingCount; ++i) {
+        int u = d.outgoing[src.firstOutgoing + i];
+        if (u == t || d.transitions[u].conditionElse) continue;
+        if (enabled(f, u)) return false;
+      }
+      return true;
+    }
+    return !tr.hasCondition || f.guard(t);
+  }
+
+  bool tryOutgoing(Behaviour& f, int n) {
+    const NodeInfo& node = f.info_.nodes[n];
+    for (int i = 0; i < node.outgoingCount; ++i) {
+      int t = f.info_.outgoing[node.firstOutgoing + i];
+      if (enabled(f, t) && f.trigger(t)) {
+        fire(t);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void becomeStable(Behaviour& f) {
+    const DefInfo& d = f.info_;
+    f.mode_ = Mode::Stable;
+    f.main_ = Thread{};
+    f.transition_ = kNone;
+    f.exiting_ = kNone;
+    f.transitionDeadlineReported_ = false;
+    if (d.hasDuring)
+      for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent)
+        if (d.nodes[n].depth >= f.enterDepth_) f.during_[d.nodes[n].depth] = Thread{d.nodes[n].during, 0};
+    // A composite state counts sinceEntry from when its inner state has been entered too.
+    if (d.usesSinceEntry)
+      for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent)
+        if (d.nodes[n].depth >= f.enterDepth_) f.entryClocks_[d.nodes[n].depth] = 0;
+    f.enterDepth_ = 0;
+  }
+
+  void enterTarget(Behaviour& f, int t) {
+    const DefInfo& d = f.info_;
+    const TransitionInfo& tr = d.transitions[t];
+    f.leaf_ = tr.target;
+    f.transition_ = kNone;
+    f.exiting_ = kNone;
+    f.main_ = Thread{};
+    const NodeInfo& n = d.nodes[tr.target];
+    switch (n.kind) {
+      case NodeKind::Junction:
+      case NodeKind::Initial:
+        f.mode_ = Mode::AtPseudo;
+        break;
+      case NodeKind::State:
+        f.mode_ = Mode::Entering;
+        f.main_.pc = n.entry;
+        break;
+      case NodeKind::Final:
+        if (d.usesSinceEntry) f.entryClocks_[n.depth] = 0;
+        if (n.parent == kNone) {
+          f.mode_ = Mode::Terminating;
+          f.enterDepth_ = 0;
+        } else {
+          becomeStable(f);
+        }
+        break;
+    }
+  }
+
+  // The code block on the main thread has finished: the next phase.
+  void blockEnd(Behaviour& f) {
+    const DefInfo& d = f.info_;
+    f.main_ = Thread{};
+    switch (f.mode_) {
+      case Mode::Entering: {
+        const NodeInfo& n = d.nodes[f.leaf_];
+        if (n.initial != kNone) {
+          f.leaf_ = n.initial;
+          f.mode_ = Mode::AtPseudo;
+        } else {
+          becomeStable(f);
+        }
+        break;
+      }
+      case Mode::Exiting: {
+        const TransitionInfo& tr = d.transitions[f.transition_];
+        if (f.exiting_ == tr.source) {
+          f.mode_ = Mode::Action;
+          f.exiting_ = kNone;
+          f.main_.pc = tr.action;
+        } else {
+          f.exiting_ = d.nodes[f.exiting_].parent;
+          f.main_.pc = d.nodes[f.exiting_].exit;
+        }
+        break;
+      }
+      case Mode::Action:
+        enterTarget(f, f.transition_);
+        break;
+      default:
+        break;
+    }
+  }
+
+  void fire(int t) {
+    Behaviour& f = top();
+    const DefInfo& d = f.info_;
+    const TransitionInfo& tr = d.transitions[t];
+    for (int i = 0; i < tr.resetCount; ++i) f.resetClock(d.resets[tr.firstReset + i]);
+    const int sourceDepth = d.nodes[tr.source].depth;
+    if (d.hasDuring)
+      for (int k = sourceDepth; k < d.maxDepth; ++k) f.during_[k] = Thread{};
+    for (int s = 0; s < d.deadlineSlots; ++s) f.deadlines_[s] = 0;
+    const int targetDepth = d.nodes[tr.target].depth;
+    f.enterDepth_ = f.mode_ == Mode::Stable ? targetDepth : std::min(f.enterDepth_, targetDepth);
+    f.mode_ = Mode::Exiting;
+    f.transition_ = t;
+    f.exiting_ = f.leaf_;
+    f.main_ = Thread{d.nodes[f.leaf_].exit, 0};
+    settle();
+  }
+
+  // Runs one instruction that needs nobody else; false when it blocks (an assignment of a value
+  // outside the variable's type, in exact mode): the model stops there, and so does the machine.
+  bool execSilent(Behaviour& f, Thread& thread) {
+    const InstrInfo& in = f.info_.code[thread.pc];
+    switch (in.op) {
+      case Op::Assign:
+        if (!f.assign(thread.pc)) {
+          reporter_.report(name_, "blocked: a value outside its variable's type (the model stops here)", where(f));
+          failed_ = true;
+          return false;
+        }
+        ++thread.pc;
+        return true;
+      case Op::JumpIfFalse:
+        thread.pc = f.test(thread.pc) ? thread.pc + 1 : in.target;
+        return true;
+      case Op::Jump:
+        thread.pc = in.target;
+        return true;
+      case Op::Reset:
+        f.resetClock(in.slot);
+        ++thread.pc;
+        return true;
+      case Op::DeadlineBegin:
+        f.deadlines_[in.slot] = std::max<std::int64_t>(0, f.amount(thread.pc)) + 1;
+        ++thread.pc;
+        return true;
+      case Op::DeadlineEnd:
+        f.deadlines_[in.slot] = 0;
+        ++thread.pc;
+        return true;
+      default:
+        ++thread.pc;
+        return true;
+    }
+  }
+
+  // Runs every deterministic internal step of the top frame's main thread.
+  void settle() {
+    for (int guard = 0; guard < 100000; ++guard) {
+      Behaviour& f = top();
+      const DefInfo& d = f.info_;
+      switch (f.mode_) {
+        case Mode::Stable:
+          if (d.hasDuring)
+            for (int k = 0; k < d.maxDepth; ++k) normalizeDuring(k);
+          return;
+        case Mode::AtPseudo:
+        case Mode::Done:
+          return;
+        case Mode::Terminating:
+          if (size_ > 1) {  // an operation returns to its caller
+            int caller = f.caller_;
+            --size_;
+            if (caller < 0) ++top().main_.pc;
+            else ++top().during_[caller].pc;
+            continue;
+          }
+          if (d.isOperation) f.mode_ = Mode::Done;
+          return;
+        default:
+          break;
+      }
+      if (f.main_.pc == kNone) {
+        blockEnd(f);
+        continue;
+      }
+      const InstrInfo& in = d.code[f.main_.pc];
+      switch (in.op) {
+        case Op::End:
+          blockEnd(f);
+          continue;
+        case Op::Output:
+        case Op::Input:
+        case Op::CallUndefined:
+          return;
+        case Op::Wait: {
+          if (f.main_.wait > 0) return;
+          std::int64_t n = f.amount(f.main_.pc);
+          if (n <= 0) {
+            ++f.main_.pc;
+            continue;
+          }
+          f.main_.wait = n;
+          return;
+        }
+        case Op::CallDefined:
+          if (Behaviour* op = f.call(f.main_.pc)) push(*op, -1);
+          return;
+        default:
+          if (!execSilent(f, f.main_)) return;
+          continue;
+      }
+    }
+    reporter_.report(name_, "an action does not finish (more than 100000 internal steps)", where(top()));
+    failed_ = true;
+  }
+
+  bool syncMove(int conn, void* value, bool input, bool commit) {
+    Behaviour& f = top();
+    const DefInfo& d = f.info_;
+    const Op op = input ? Op::Input : Op::Output;
+    auto matches = [&](int pc) {
+      return pc != kNone && d.code[pc].op == op && d.code[pc].event != kNone && d.eventSync[d.code[pc].event] == conn;
+    };
+    auto exchange = [&](int kind, int index) {
+      if (input) f.deliver(kind, index, value);
+      else f.outputValue(kind, index, value);
+    };
+    if ((f.mode_ == Mode::Entering || f.mode_ == Mode::Exiting || f.mode_ == Mode::Action) && matches(f.main_.pc)) {
+      exchange(1, f.main_.pc);
+      if (!commit) return true;
+      ++f.main_.pc;
+      settle();
+      return true;
+    }
+    if (f.mode_ != Mode::Stable) return false;
+    for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent) {
+      const NodeInfo& node = d.nodes[n];
+      for (int i = 0; i < node.outgoingCount; ++i) {
+        int t = d.outgoing[node.firstOutgoing + i];
+        const TransitionInfo& tr = d.transitions[t];
+        const bool kindOk = input ? (tr.trigger == Trigger::Input || tr.trigger == Trigger::Plain) : tr.trigger == Trigger::Output;
+        if (!kindOk || tr.event == kNone || d.eventSync[tr.event] != conn || !enabled(f, t)) continue;
+        exchange(0, t);
+        if (!commit) return true;
+        fire(t);
+        return true;
+      }
+    }
+    if (d.hasDuring)
+      for (int k = 0; k < d.maxDepth; ++k)
+        if (matches(f.during_[k].pc)) {
+          exchange(1, f.during_[k].pc);
+          if (!commit) return true;
+          ++f.during_[k].pc;
+          normalizeDuring(k);
+          return true;
+        }
+    return false;
+  }
+
+  bool mainMove() {
+    Behaviour& f = top();
+    if (f.main_.pc == kNone) return false;
+    Op op = f.info_.code[f.main_.pc].op;
+    if (op != Op::Output && op != Op::Input && op != Op::CallUndefined) return false;
+    if (!f.communicate(f.main_.pc)) return false;
+    ++f.main_.pc;
+    settle();
+    return true;
+  }
+
+  // A during thread whose next instruction is an End or a started wait needs no move.
+  void normalizeDuring(int k) {
+    Behaviour& f = top();
+    for (int guard = 0; guard < 1000; ++guard) {
+      Thread& t = f.during_[k];
+      if (t.pc == kNone) return;
+      const InstrInfo& in = f.info_.code[t.pc];
+      if (in.op == Op::End) {
+        t = Thread{};
+        return;
+      }
+      if (in.op != Op::Wait || t.wait > 0) return;
+      std::int64_t n = f.amount(t.pc);
+      if (n > 0) {
+        t.wait = n;
+        return;
+      }
+      ++t.pc;
+    }
+  }
+
+  bool duringMove(int k) {
+    Behaviour& f = top();
+    Thread& t = f.during_[k];
+    if (t.pc == kNone) return false;
+    const InstrInfo& in = f.info_.code[t.pc];
+    switch (in.op) {
+      case Op::Output:
+      case Op::Input:
+      case Op::CallUndefined:
+        if (!f.communicate(t.pc)) return false;
+        ++t.pc;
+        normalizeDuring(k);
+        return true;
+      case Op::CallDefined:
+        if (Behaviour* op = f.call(t.pc)) push(*op, k);
+        return true;
+      case Op::Wait:
+      case Op::End:
+        return false;
+      default:
+        if (!execSilent(f, t)) return false;
+        normalizeDuring(k);
+        return true;
+    }
+  }
+
+  const char* name_;
+  Behaviour& machine_;
+  Reporter& reporter_;
+  Behaviour* stack_[kMaxFrames] = {};
+  int size_ = 0;
+  bool failed_ = false;
+};
+
+}  // namespace robochart

@@ -1,0 +1,115 @@
+// The trace a run records (decisions.md §8): one visible event per line, in the names the
+// robochart semantics gives the module's events (`Pkg::Mod::e.in.3`, `Pkg::Mod::opCall`,
+// `tock`), so that `robochart conform` can replay it. Lines are assembled in a fixed buffer:
+// recording allocates nothing once the file is open.
+#pragma once
+
+#include <cinttypes>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace robochart {
+
+// One event name being assembled: the channel, then `.in`/`.out`, then `.value` per component.
+class EventText {
+ public:
+  explicit EventText(const char* channel) { append(channel); }
+  EventText& append(const char* text) {
+    for (; *text && length_ + 1 < sizeof text_; ++text) text_[length_++] = *text;
+    text_[length_] = '\0';
+    return *this;
+  }
+  EventText& value(const char* text) {
+    append(".");
+    return append(text);
+  }
+  EventText& value(bool b) { return value(b ? "true" : "false"); }
+  EventText& value(std::int64_t n) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%" PRId64, n);
+    return value(static_cast<const char*>(buf));
+  }
+  EventText& value(std::uint64_t n) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%" PRIu64, n);
+    return value(static_cast<const char*>(buf));
+  }
+  // As the semantics prints reals: integral values without a fraction, otherwise the shortest
+  // spelling that reads back to the same double.
+  EventText& value(double d) {
+    char buf[64];
+    if (d == static_cast<double>(static_cast<std::int64_t>(d)) && d > -1e15 && d < 1e15) {
+      std::snprintf(buf, sizeof buf, "%" PRId64, static_cast<std::int64_t>(d));
+    } else {
+      std::snprintf(buf, sizeof buf, "%.17g", d);
+      for (int prec = 1; prec <= 17; ++prec) {
+        char probe[64];
+        std::snprintf(probe, sizeof probe, "%.*g", prec, d);
+        if (std::strtod(probe, nullptr) == d) {
+          std::memcpy(buf, probe, sizeof probe);
+          break;
+        }
+      }
+    }
+    return value(static_cast<const char*>(buf));
+  }
+  const char* str() const { return text_; }
+
+ private:
+  char text_[512] = {};
+  std::size_t length_ = 0;
+};
+
+// An event without data.
+struct Signal {};
+
+// The `.value` parts of an event name; generated code adds overloads for enumerations.
+inline void appendValue(EventText&, Signal) {}
+inline void appendValue(EventText& e, bool v) { e.value(v); }
+inline void appendValue(EventText& e, std::int64_t v) { e.value(v); }
+inline void appendValue(EventText& e, std::uint64_t v) { e.value(v); }
+inline void appendValue(EventText& e, double v) { e.value(v); }
+
+class TraceRecorder {
+ public:
+  TraceRecorder() = default;
+  ~TraceRecorder() { close(); }
+  TraceRecorder(const TraceRecorder&) = delete;
+  TraceRecorder& operator=(const TraceRecorder&) = delete;
+
+  // "-" writes to standard output; an empty path records nothing.
+  bool open(const char* path) {
+    close();
+    if (!path || !*path) return true;
+    if (std::strcmp(path, "-") == 0) {
+      file_ = stdout;
+      return true;
+    }
+    file_ = std::fopen(path, "w");
+    owned_ = file_ != nullptr;
+    return file_ != nullptr;
+  }
+  void close() {
+    if (owned_ && file_) std::fclose(file_);
+    else if (file_) std::fflush(file_);
+    file_ = nullptr;
+    owned_ = false;
+  }
+  void record(const char* event) {
+    ++events_;
+    if (!file_) return;
+    std::fputs(event, file_);
+    std::fputc('\n', file_);
+  }
+  void record(const EventText& e) { record(e.str()); }
+  std::uint64_t events() const { return events_; }
+
+ private:
+  std::FILE* file_ = nullptr;
+  bool owned_ = false;
+  std::uint64_t events_ = 0;
+};
+
+}  // namespace robochart

@@ -1,0 +1,49 @@
+// `robochart generate` from the command line: exit statuses, messages, and rewriting.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "codegen/generated_project.h"
+
+namespace rc::testing {
+namespace {
+
+std::string robochart(const std::string& args) { return std::string(RC_ROBOCHART_BIN) + " " + args; }
+
+TEST(GenerateCommand, WritesThenRewritesKeepingThePlatform) {
+  const auto dir = testRoot() / "command-oa";
+  const std::string example = std::string(RC_SOURCE_DIR) + "/examples/obstacle-avoidance";
+  Shell first = shell(robochart("generate " + example + " --module OAModule -o " + dir.string()));
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_NE(first.output.find("generated OAModule"), std::string::npos) << first.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "platform" / "user_platform.cpp"));
+  std::ofstream(dir / "platform" / "user_platform.cpp", std::ios::app) << "// my robot\n";
+  Shell second = shell(robochart("generate " + example + " --module OAModule -o " + dir.string()));
+  ASSERT_EQ(second.status, 0) << second.output;
+  EXPECT_NE(second.output.find("0 files written"), std::string::npos) << second.output;
+  EXPECT_NE(readText(dir / "platform" / "user_platform.cpp").find("// my robot"), std::string::npos);
+}
+
+TEST(GenerateCommand, UnknownModuleIsAUsageError) {
+  Shell r = shell(robochart("generate " + std::string(RC_SOURCE_DIR) + "/examples/obstacle-avoidance --module Nope -o " +
+                            (testRoot() / "nope").string()));
+  EXPECT_EQ(r.status, 2) << r.output;
+}
+
+TEST(GenerateCommand, UnsupportedConstructIsAModelErrorWithItsPlace) {
+  const auto dir = testRoot() / "command-seq";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "m.rct") << "package P\ninterface I { event a : nat }\nrobotic platform R { uses I }\n"
+                                  "stm S {\n  uses I\n  var q : Seq(nat)\n  initial i0\n  state A { }\n"
+                                  "  transition t0 { from i0 to A }\n}\n"
+                                  "controller C { uses I  sref s = S  connection C on a to s on a }\n"
+                                  "module M { rref r = R  cref c = C  connection r on a to c on a ( _async ) }\n";
+  Shell r = shell(robochart("generate " + dir.string() + " --module M -o " + (dir / "out").string()));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("m.rct:6:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("does not support"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+}  // namespace
+}  // namespace rc::testing

@@ -1,0 +1,209 @@
+// The generator on small in-memory models: what it writes, and what it refuses (with a
+// diagnostic at the construct, never a crash).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "codegen/codegen.h"
+#include "codegen/generated_project.h"
+#include "codegen/runtime_files.h"
+#include "codegen/trace_replay.h"
+#include "sema/driver.h"
+
+namespace rc::testing {
+namespace {
+
+const char* kSmall = R"(package P
+interface I { event a : nat  event b }
+robotic platform R { uses I }
+function f(n : nat) : nat { }
+stm S {
+  uses I
+  var x : nat
+  initial i0
+  state A { entry x = f(x) + 1 }
+  transition t0 { from i0 to A }
+  transition t1 { from A to A trigger a ? x condition x < 3 action b }
+}
+controller C { uses I  sref s = S  connection C on a to s on a  connection s on b to C on b }
+module M {
+  rref r = R  cref c = C
+  connection r on a to c on a ( _async )
+  connection c on b to r on b ( _async )
+}
+)";
+
+struct Generated {
+  std::unique_ptr<sema::Project> project;
+  codegen::GeneratedProject files;
+  DiagnosticEngine diags;
+  bool ok = false;
+  const codegen::GeneratedFile* file(const std::string& path) const {
+    for (const auto& f : files.files)
+      if (f.path == path) return &f;
+    return nullptr;
+  }
+};
+
+std::unique_ptr<Generated> generate(const std::string& text, codegen::GenerateOptions options = {}) {
+  auto g = std::make_unique<Generated>();
+  g->project = sema::checkBuffers({{"m.rct", text}});
+  EXPECT_FALSE(g->project->diags.hasErrors());
+  const ast::Decl* module = findModule(g->project->model, "M");
+  EXPECT_NE(module, nullptr);
+  if (module) g->ok = codegen::generateModule(g->project->model, *module, options, g->files, g->diags);
+  return g;
+}
+
+TEST(Generator, WritesTheProjectFiles) {
+  auto g = generate(kSmall);
+  ASSERT_TRUE(g->ok);
+  for (const char* path : {"CMakeLists.txt", "generated/main.cpp", "generated/machines.h", "generated/module.h",
+                           "generated/platform.h", "runtime/robochart/machine.h", "runtime/robochart/trace.h"})
+    EXPECT_NE(g->file(path), nullptr) << path;
+  ASSERT_NE(g->file("platform/user_platform.cpp"), nullptr);
+  EXPECT_TRUE(g->file("platform/user_platform.cpp")->writeOnce);
+  EXPECT_FALSE(g->file("generated/machines.h")->writeOnce);
+  // The visible names of the semantics, and the platform's view of the events.
+  const std::string& machines = g->file("generated/machines.h")->text;
+  EXPECT_NE(machines.find("\"P::M::a.in\""), std::string::npos);
+  EXPECT_NE(machines.find("\"P::M::b.out\""), std::string::npos);
+  const std::string& platform = g->file("generated/platform.h")->text;
+  EXPECT_NE(platform.find("virtual bool poll_a(std::uint64_t& value) = 0;"), std::string::npos) << platform;
+  EXPECT_NE(platform.find("virtual void emit_b(const robochart::Signal& value) = 0;"), std::string::npos) << platform;
+}
+
+TEST(Generator, EmbedsTheRuntimeHeaders) {
+  std::vector<std::string> names;
+  for (const auto& [name, text] : codegen::runtimeHeaders()) {
+    names.emplace_back(name);
+    EXPECT_FALSE(text.empty()) << name;
+  }
+  for (const char* h : {"channels.h", "cycle.h", "machine.h", "script.h", "trace.h"})
+    EXPECT_NE(std::find(names.begin(), names.end(), h), names.end()) << h;
+}
+
+TEST(Generator, ReportsUnsupportedConstructsWithTheirPlace) {
+  std::string text = kSmall;
+  text.replace(text.find("var x : nat"), 11, "var x : nat, q : Seq(nat)");
+  auto g = generate(text);
+  EXPECT_FALSE(g->ok);
+  ASSERT_TRUE(g->diags.hasErrors());
+  const Diagnostic& d = g->diags.all().front();
+  EXPECT_NE(d.message.find("does not support"), std::string::npos) << d.message;
+  auto lc = g->project->sources.lineCol(d.range.file, d.range.begin);
+  EXPECT_EQ(lc.line, 7u);  // the `var` line
+}
+
+TEST(Generator, ExactTypesUseTheCheckersSaturatingArithmetic) {
+  codegen::GenerateOptions options;
+  options.types = codegen::TypeMode::Exact;
+  auto g = generate(kSmall, options);
+  ASSERT_TRUE(g->ok);
+  const std::string& machines = g->file("generated/machines.h")->text;
+  // f(x) + 1 with x : nat and the default core_nat = {0..3} (2 ∪ the literal 3).
+  EXPECT_NE(machines.find("robochart::exact::plus(fn::f(v_x), INT64_C(1), INT64_C(0), INT64_C(3))"), std::string::npos)
+      << machines;
+  EXPECT_NE(machines.find("std::int64_t v_x{};"), std::string::npos);
+}
+
+TEST(Generator, ExactTypesRefuseRealsThatAreNotIntegers) {
+  std::string text = kSmall;
+  text.replace(text.find("var x : nat"), 11, "var x : nat, y : real = 1.5");
+  codegen::GenerateOptions options;
+  options.types = codegen::TypeMode::Exact;
+  auto g = generate(text, options);
+  EXPECT_FALSE(g->ok);
+  ASSERT_TRUE(g->diags.hasErrors());
+  EXPECT_NE(g->diags.all().front().message.find("real literal"), std::string::npos) << g->diags.all().front().message;
+}
+
+TEST(Generator, RewritingKeepsTheUsersPlatformCode) {
+  auto g = generate(kSmall);
+  ASSERT_TRUE(g->ok);
+  const auto dir = testRoot() / "rewrite";
+  std::vector<std::string> written, kept, errors;
+  ASSERT_TRUE(codegen::writeProject(g->files, dir.string(), written, kept, errors));
+  EXPECT_TRUE(kept.empty());
+  std::ofstream(dir / "platform" / "user_platform.cpp") << "// mine\n";
+  std::ofstream(dir / "generated" / "module.h") << "// stale\n";
+  written.clear();
+  ASSERT_TRUE(codegen::writeProject(g->files, dir.string(), written, kept, errors));
+  EXPECT_EQ(readText(dir / "platform" / "user_platform.cpp"), "// mine\n");
+  EXPECT_EQ(readText(dir / "generated" / "module.h"), g->file("generated/module.h")->text);
+  EXPECT_EQ(written.size(), 1u);  // only the file that changed
+  EXPECT_EQ(kept.size(), 2u);     // user_platform.cpp and functions.cpp
+}
+
+TEST(Generator, RefusesAnElementThatIsNotAModule) {
+  auto project = sema::checkBuffers({{"m.rct", kSmall}});
+  const ast::Decl* machine = nullptr;
+  for (const auto& f : project->model.files)
+    for (const auto& item : f->items)
+      if (item->kind == ast::ItemKind::StateMachine) machine = static_cast<const ast::Decl*>(item.get());
+  ASSERT_NE(machine, nullptr);
+  codegen::GeneratedProject out;
+  DiagnosticEngine diags;
+  EXPECT_FALSE(codegen::generateModule(project->model, *machine, {}, out, diags));
+  EXPECT_TRUE(diags.hasErrors());
+}
+
+// Writes and builds a generated project in testRoot()/name; empty on success, else the output.
+std::string buildProject(const Generated& g, const std::string& name) {
+  const auto dir = testRoot() / name;
+  std::vector<std::string> written, kept, errors;
+  if (!codegen::writeProject(g.files, dir.string(), written, kept, errors)) return "cannot write";
+  Shell build = shell("cmake -S " + dir.string() + " -B " + (dir / "build").string() +
+                      " -DCMAKE_BUILD_TYPE=Debug \"-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror\" >/dev/null && cmake --build " +
+                      (dir / "build").string() + " -j1");
+  return build.status == 0 ? std::string() : build.output;
+}
+
+Shell runProject(const std::string& name, const std::string& script, const std::string& options) {
+  const auto dir = testRoot() / name;
+  std::ofstream(dir / "s.script") << script;
+  return shell((dir / "build" / "M").string() + " --fast --script " + (dir / "s.script").string() + " " + options);
+}
+
+TEST(Generator, SmallModuleBuildsAndRuns) {
+  auto g = generate(kSmall);
+  ASSERT_TRUE(g->ok);
+  ASSERT_EQ(buildProject(*g, "small"), "");
+  Shell run = runProject("small", "a.1\na.5\na.2\n", "--trace -");
+  EXPECT_EQ(run.status, 0) << run.output;
+  // The condition reads the input variable: it is a predicate on the received value (as in the
+  // semantics engine). a.1 (1 < 3): b, then x = f(1) + 1 = 1 on re-entry (the skeleton's f is 0,
+  // as the semantics' function without a body); a.5 is refused and waits in its buffer until
+  // a.2 replaces it (one place, overwriting): b again.
+  const std::vector<std::string> trace = lines(run.output);
+  EXPECT_EQ(trace, (std::vector<std::string>{"P::M::a.in.1", "P::M::b.out", "tock", "tock", "P::M::a.in.2",
+                                             "P::M::b.out", "tock"}));
+  EXPECT_EQ(replayTrace(g->project->model, *findModule(g->project->model, "M"), {}, trace), "");
+}
+
+// A machine that never lets time pass: the bound on moves per cycle reports it.
+TEST(Generator, LivelockIsReportedNotLooped) {
+  auto g = generate(R"(package P
+interface I { event a }
+robotic platform R { uses I }
+stm S {
+  uses I
+  var k : nat
+  initial i0
+  state A { entry k = 1 }
+  transition t0 { from i0 to A }
+  transition t1 { from A to A }
+}
+controller C { uses I  sref s = S  connection C on a to s on a }
+module M { rref r = R  cref c = C  connection r on a to c on a ( _async ) }
+)");
+  ASSERT_TRUE(g->ok);
+  ASSERT_EQ(buildProject(*g, "livelock"), "");
+  Shell run = runProject("livelock", "\n\n", "--max-steps 500 --trace /dev/null");
+  EXPECT_EQ(run.status, 3) << run.output;
+  EXPECT_NE(run.output.find("livelock"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace rc::testing
