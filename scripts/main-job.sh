@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job of `make run`: the case study checked and verified (later issues add generate
-# and simulate).
+# The main job of `make run`: the case study checked and verified, then its controller generated
+# and simulated (the pictures it wrote are named at the end).
 set -uo pipefail
 bin=${1:-build/src/cli/robochart}
 cd "$(dirname "$0")/.."
@@ -29,4 +29,9 @@ else
   echo "UNEXPECTED: verify of the earlier design exited with $v1 (expected 1: some properties fail)"
   status=1
 fi
+# The controller on the simulated e-puck: generate, build (cached), run, check the trace.
+echo
+echo "== robochart simulate examples/exploration-robot --scenario examples/exploration-robot/scenarios/default.json -o build/simulation"
+"$bin" simulate examples/exploration-robot --scenario examples/exploration-robot/scenarios/default.json \
+  -o build/simulation --no-warnings || status=1
 exit $status

@@ -16,6 +16,7 @@ void addExploreCommand(CLI::App& app, Action& run);
 void addAnimateCommand(CLI::App& app, Action& run);
 void addGenerateCommand(CLI::App& app, Action& run);
 void addConformCommand(CLI::App& app, Action& run);
+void addSimulateCommand(CLI::App& app, Action& run);
 
 // Exit statuses shared by the commands (decisions.md §2).
 inline constexpr int kExitOk = 0;

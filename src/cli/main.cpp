@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   rc::cli::addAnimateCommand(app, run);
   rc::cli::addGenerateCommand(app, run);
   rc::cli::addConformCommand(app, run);
+  rc::cli::addSimulateCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

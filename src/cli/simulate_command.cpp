@@ -1,0 +1,259 @@
+// `robochart simulate PATH... --scenario FILE -o DIR [--module NAME] [--platform DIR] [--set N=V]`:
+// generates the module's controller code, compiles it with the platform code (by default the
+// project's `platform/` folder) and the embedded simulator (src/sim, Box2D) into one program —
+// cached: an unchanged project is not rebuilt — runs it on the scenario, and writes the files of
+// decisions.md §9 into DIR: trace.txt (checked at once with the concrete replay of `conform`),
+// run.csv, trajectory.svg, timeline.svg and summary.json.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <thread>
+
+#include "cli/commands.h"
+#include "cli/simulator_sources.h"
+#include "cli/verify_build.h"
+#include "cli/verify_project.h"
+#include "cli/verify_target.h"
+#include "codegen/codegen.h"
+#include "semantics/replay.h"
+#include "sim/scenario.h"
+#include "syntax/diagnostics.h"
+
+namespace fs = std::filesystem;
+
+namespace rc::cli {
+
+namespace {
+
+struct SimulateOptions {
+  std::vector<std::string> paths;
+  std::string scenario;
+  std::string output;
+  std::string module;
+  std::string platform;
+  std::vector<std::string> sets;
+  bool noWarnings = false;
+};
+
+int fail(const std::string& message, int status) {
+  fmt::print(stderr, "robochart simulate: error: {}\n", message);
+  return status;
+}
+
+// The only module of the project (when --module is not given).
+const ast::Decl* onlyModule(const sema::Model& model, std::string& error) {
+  std::vector<const ast::Decl*> modules;
+  for (const auto& [decl, name] : model.qualifiedName)
+    if (decl && decl->kind == ast::ItemKind::Module && !model.isBuiltin(model.fileOf.count(decl) ? model.fileOf.at(decl) : nullptr))
+      modules.push_back(decl);
+  if (modules.size() == 1) return modules.front();
+  error = modules.empty() ? "the project declares no module to simulate"
+                          : "the project declares several modules: choose one with --module";
+  return nullptr;
+}
+
+// A scenario constant as `--set` spells it: numbers and booleans as JSON prints them.
+std::string constantText(const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+int runCommand(const std::string& command, bool quiet) {
+  const std::string line = quiet ? command + " >/dev/null 2>&1" : command;
+  int raw = std::system(line.c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
+}
+
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "'\\''";
+    else out += c;
+  }
+  return out + "'";
+}
+
+// ROBOCHART_CACHE, else $XDG_CACHE_HOME/robochart, else ~/.cache/robochart, else the temporary folder.
+fs::path cacheFolder() {
+  if (const char* c = std::getenv("ROBOCHART_CACHE"); c && *c) return c;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return fs::path(x) / "robochart";
+  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "robochart";
+  return fs::temp_directory_path() / "robochart-cache";
+}
+
+// FNV-1a over the project's files and the platform folder's sources (names and contents).
+std::uint64_t contentHash(const codegen::GeneratedProject& project, const std::string& platformDir) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](std::string_view text) {
+    for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0xFF) * 1099511628211ull;  // a separator, so that ("ab","c") differs from ("a","bc")
+  };
+  for (const auto& f : project.files) {
+    mix(f.path);
+    mix(f.text);
+  }
+  std::vector<fs::path> platform;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(platformDir, ec))
+    if (e.is_regular_file()) platform.push_back(e.path());
+  std::sort(platform.begin(), platform.end());
+  for (const auto& p : platform) {
+    std::ifstream in(p, std::ios::binary);
+    mix(p.filename().string());
+    mix(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+  }
+  return h;
+}
+
+// The lines the simulated program adds to the generated CMake project.
+std::string simulatorCMake(const std::string& program) {
+  return fmt::format(R"(
+# Added by `robochart simulate`: the embedded simulator (src/sim) and Box2D.
+find_package(box2d REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+file(GLOB ROBOCHART_SIM_SOURCES "${{CMAKE_CURRENT_SOURCE_DIR}}/simulator/sim/*.cpp")
+target_sources({0} PRIVATE ${{ROBOCHART_SIM_SOURCES}})
+target_include_directories({0} PRIVATE simulator)
+target_link_libraries({0} PRIVATE box2d::box2d nlohmann_json::nlohmann_json fmt::fmt)
+set_target_properties({0} PROPERTIES CXX_STANDARD 20)
+)",
+                     program);
+}
+
+int runSimulate(const SimulateOptions& opt) {
+  std::string error;
+  auto cliSets = parseSetPairs(opt.sets, error);
+  if (!cliSets) return fail(error, kExitUsage);
+  rc::sim::ScenarioLoad scenario = rc::sim::loadScenarioFile(opt.scenario);
+  if (!scenario.scenario) {
+    for (const auto& e : scenario.errors) fmt::print(stderr, "{}\n", e.toString());
+    return kExitUsage;
+  }
+  auto project = loadProjectForChecking(opt.paths, false, opt.noWarnings);
+  if (!project) return kExitUsage;
+  const ast::Decl* module =
+      opt.module.empty() ? onlyModule(project->model, error) : resolveTarget(project->model, opt.module, error);
+  if (!module) return fail(error, kExitUsage);
+
+  // Constants: the scenario's, then --set (decisions.md §9).
+  std::vector<std::pair<std::string, std::string>> sets;
+  for (const auto& [name, value] : scenario.scenario->constants.items()) sets.emplace_back(name, constantText(value));
+  sets.insert(sets.end(), cliSets->begin(), cliSets->end());
+
+  std::string platform = opt.platform;
+  if (platform.empty()) {
+    const std::vector<std::string> roots = rootFolders(opt.paths);
+    if (roots.empty()) return fail("give --platform DIR: the platform code of the robot to simulate", kExitUsage);
+    platform = (fs::path(roots.front()) / "platform").string();
+  }
+  if (!fs::is_directory(platform))
+    return fail(fmt::format("{}: no platform code there (give --platform DIR)", platform), kExitUsage);
+
+  codegen::GenerateOptions options;
+  options.sets = sets;
+  options.roots = rootFolders(opt.paths);
+  options.platformDir = fs::absolute(platform).lexically_normal().string();
+  codegen::GeneratedProject generated;
+  DiagnosticEngine diags;
+  const bool ok = codegen::generateModule(project->model, *module, options, generated, diags);
+  for (const auto& d : diags.all())
+    if (d.severity == Severity::Error || !opt.noWarnings) std::fputs(renderText(project->sources, d, false).c_str(), stderr);
+  if (!ok) return kExitModelErrors;
+  for (auto& f : generated.files)
+    if (f.path == "CMakeLists.txt") f.text += simulatorCMake(generated.programName);
+  for (const auto& [name, text] : simulatorSources())
+    generated.files.push_back({"simulator/sim/" + std::string(name), std::string(text), false});
+
+  // The program, built in a cache folder named by the hash of everything it is made of (the
+  // generated files, the simulator, the platform code): an unchanged project is not rebuilt,
+  // whichever output folder the run writes to.
+  std::error_code ec;
+  fs::create_directories(opt.output, ec);
+  const fs::path out = fs::absolute(opt.output).lexically_normal();
+  const fs::path cache = cacheFolder() / fmt::format("{}-{:016x}", generated.programName, contentHash(generated, options.platformDir));
+  const fs::path source = cache / "src";
+  const fs::path binary = cache / "bin";
+  std::vector<std::string> written, kept, errors;
+  codegen::writeProject(generated, source.string(), written, kept, errors);
+  for (const auto& e : errors) fmt::print(stderr, "robochart simulate: error: {}\n", e);
+  if (!errors.empty()) return kExitUsage;
+  if (!fs::exists(binary / "CMakeCache.txt")) {
+    fmt::print(stderr, "simulate: configuring the controller program ({})\n", binary.string());
+    if (runCommand(fmt::format("cmake -S {} -B {} -DCMAKE_BUILD_TYPE=Release", quote(source.string()), quote(binary.string())),
+                   true) != 0)
+      return fail(fmt::format("configuring {} failed: run `cmake -S {} -B {}` to see why", source.string(),
+                              source.string(), binary.string()),
+                  kExitModelErrors);
+  }
+  fmt::print(stderr, "simulate: building {} ({} generated file{} changed)\n", generated.programName, written.size(),
+             written.size() == 1 ? "" : "s");
+  const unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  if (runCommand(fmt::format("cmake --build {} --parallel {}", quote(binary.string()), jobs), true) != 0)
+    return fail(fmt::format("building the controller failed: run `cmake --build {}` to see the compiler's messages",
+                            binary.string()),
+                kExitModelErrors);
+
+  // The run.
+  const fs::path trace = out / "trace.txt";
+  const int cycles = scenario.scenario->durationCycles;
+  fmt::print(stderr, "simulate: running {} cycles of {:.0f} ms\n", cycles, scenario.scenario->cycleSeconds * 1000);
+  const std::string run = fmt::format("ROBOCHART_SCENARIO={} ROBOCHART_OUT={} {} --fast --quiet --cycles {} --trace {}",
+                                      quote(fs::absolute(opt.scenario).string()), quote(out.string()),
+                                      quote((binary / generated.programName).string()), cycles, quote(trace.string()));
+  const int status = runCommand(run, false);
+  if (status == 2 || status >= 128) return fail(fmt::format("the controller program stopped (status {})", status), kExitModelErrors);
+
+  // The trace, replayed on the module's timed semantics with concrete values.
+  std::vector<std::string> events;
+  {
+    std::ifstream in(trace);
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty()) events.push_back(line);
+  }
+  BuildRequest request;
+  request.element = module;
+  request.timed = true;
+  request.sets = sets;
+  request.roots = rootFolders(opt.paths);
+  request.domain = semantics::DomainKind::Concrete;
+  BuiltSystem built = buildElementSystem(*project, request);
+  if (!built.system) return fail(built.error, kExitModelErrors);
+  semantics::ReplayResult replay = semantics::replayTrace(*built.system, events);
+  const bool conforms = replay.error.empty() && replay.conforms;
+  const auto tocks = std::count(events.begin(), events.end(), std::string("tock"));
+  fmt::print("simulate: {} cycles run, {} events; the trace {}\n", tocks, events.size() - tocks,
+             conforms ? "is a trace of the model (robochart conform)"
+                      : replay.error.empty()
+                            ? fmt::format("does NOT conform: event {} '{}' is not allowed there", replay.accepted + 1,
+                                          replay.rejected)
+                            : "could not be checked: " + replay.error);
+  if (status == 1) fmt::print("simulate: the controller reported missed deadlines (see above)\n");
+  if (status == 3) fmt::print("simulate: the controller stopped on a livelock (too many steps in one cycle)\n");
+  fmt::print("wrote {}\n", (out / "trace.txt").string());
+  for (const char* f : {"run.csv", "trajectory.svg", "timeline.svg", "summary.json"})
+    if (fs::exists(out / f)) fmt::print("wrote {}\n", (out / f).string());
+  return conforms && status == 0 ? kExitOk : kExitModelErrors;
+}
+
+}  // namespace
+
+void addSimulateCommand(CLI::App& app, Action& run) {
+  auto opt = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Run a module's generated controller on the simulated robot");
+  cmd->add_option("paths", opt->paths, "model files and folders")->required();
+  cmd->add_option("--scenario", opt->scenario, "the scenario (JSON, docs/simulate.md)")->required();
+  cmd->add_option("-o,--output", opt->output, "the folder for trace.txt, run.csv and the pictures")->required();
+  cmd->add_option("--module", opt->module, "the module (default: the project's only module)");
+  cmd->add_option("--platform", opt->platform, "the platform code (default: the project's platform/ folder)");
+  cmd->add_option("--set", opt->sets, "NAME=VALUE: a constant, after the scenario's");
+  cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
+  cmd->callback([opt, &run] { run = [opt] { return runSimulate(*opt); }; });
+}
+
+}  // namespace rc::cli

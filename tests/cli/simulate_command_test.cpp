@@ -1,0 +1,69 @@
+// `robochart simulate` end to end on the exploration robot: the generated controller, the
+// platform code of examples/exploration-robot/platform and the embedded simulator in one program;
+// its trace is a trace of the model; the same scenario gives byte-identical files; R1 shows in
+// the records (after `cmd` the robot stands still in that very cycle). One build, reused.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/cli_test_support.h"
+
+namespace {
+
+using namespace rc::testing;
+namespace fs = std::filesystem;
+
+std::string fileText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const char* kScenario = R"({
+  "name": "short",
+  "seed": 3,
+  "duration": 120,
+  "obstacles": [{"type": "rectangle", "x": 1.05, "y": 0.75, "width": 0.08, "height": 0.4, "angle": 0.0}],
+  "constants": {"turningPeriod": 8, "outPeriod": 10, "stuckDist": 3, "batteryLife": 300},
+  "inputs": [{"cycle": 100, "event": "cmd"}]
+})";
+
+TEST(Simulate, ExplorationRobotRunsConformsAndIsReproducible) {
+  TempProject p(Files{{"short.json", kScenario}}, "rc-simulate");
+  const std::string robot = std::string(RC_SOURCE_DIR) + "/examples/exploration-robot";
+  const std::string args = "simulate " + robot + " --no-warnings --scenario " + p.path() + "/short.json -o ";
+  auto first = runRobochart(args + p.path() + "/one");
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_NE(first.output.find("the trace is a trace of the model"), std::string::npos) << first.output;
+  for (const char* f : {"trace.txt", "run.csv", "trajectory.svg", "timeline.svg", "summary.json"})
+    EXPECT_TRUE(fs::exists(p.dir / "one" / f)) << f << "\n" << first.output;
+
+  // The robot met the wall: it turned or reversed (R3), and stopped at once on cmd (R1).
+  const std::string trace = fileText(p.dir / "one" / "trace.txt");
+  EXPECT_NE(trace.find("ExplorationRobot::VCModule::obstacle.in."), std::string::npos) << trace;
+  EXPECT_TRUE(trace.find("TurnRightCall") != std::string::npos || trace.find("TurnLeftCall") != std::string::npos ||
+              trace.find("ReverseCall") != std::string::npos)
+      << trace;
+  const std::string csv = fileText(p.dir / "one" / "run.csv");
+  const auto cmdRow = csv.find(",cmd");
+  ASSERT_NE(cmdRow, std::string::npos) << csv.substr(csv.size() > 2000 ? csv.size() - 2000 : 0);
+  const std::string row = csv.substr(csv.rfind('\n', cmdRow) + 1, csv.find('\n', cmdRow) - csv.rfind('\n', cmdRow) - 1);
+  EXPECT_NE(row.find(",0.00000,0.00000,0.00000,0.00000,"), std::string::npos) << "still in the cmd cycle: " << row;
+
+  // A second run in another folder: the same bytes.
+  auto second = runRobochart(args + p.path() + "/two");
+  ASSERT_EQ(second.status, 0) << second.output;
+  for (const char* f : {"trace.txt", "run.csv", "trajectory.svg", "timeline.svg", "summary.json"})
+    EXPECT_EQ(fileText(p.dir / "one" / f), fileText(p.dir / "two" / f)) << f;
+
+  // A scenario with a mistake is reported with its place, before anything is built.
+  TempProject bad(Files{{"bad.json", R"({"duration": -5})"}}, "rc-simulate-bad");
+  auto wrong = runRobochart("simulate " + robot + " --scenario " + bad.path() + "/bad.json -o " + bad.path() + "/out");
+  EXPECT_EQ(wrong.status, 2) << wrong.output;
+  EXPECT_NE(wrong.output.find("bad.json"), std::string::npos) << wrong.output;
+}
+
+}  // namespace
