@@ -17,6 +17,8 @@
 #include <sstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/commands.h"
 #include "cli/simulator_sources.h"
 #include "cli/verify_build.h"
@@ -41,6 +43,7 @@ struct SimulateOptions {
   std::string platform;
   std::vector<std::string> sets;
   bool noWarnings = false;
+  int trials = 0;
 };
 
 int fail(const std::string& message, int status) {
@@ -124,6 +127,121 @@ target_link_libraries({0} PRIVATE box2d::box2d nlohmann_json::nlohmann_json fmt:
 set_target_properties({0} PROPERTIES CXX_STANDARD 20)
 )",
                      program);
+}
+
+// --- trials: one run per seed, and a table -------------------------------------------------
+
+struct TrialContext {
+  const SimulateOptions& opt;
+  semantics::RoboChartSystem& model;  // the module's timed semantics, concrete values
+  fs::path program;
+  fs::path out;
+};
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+struct TrialRow {
+  int seed = 0;
+  bool found = false;
+  int foundCycle = -1;
+  int collisions = 0;
+  int cmdCycle = -1;
+  int cyclesToStop = -1;  // from the cmd cycle to the first cycle with both wheels still
+  bool conforms = false;
+};
+
+// The first cycle at or after `from` in which both wheels stand still (run.csv columns 6, 7).
+int firstStillCycle(const std::string& csv, int from) {
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);  // header
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::stringstream cell(line);
+    for (std::string c; std::getline(cell, c, ',');) cells.push_back(c);
+    if (cells.size() < 8) continue;
+    const int cycle = std::atoi(cells[0].c_str());
+    if (cycle >= from && std::atof(cells[6].c_str()) == 0.0 && std::atof(cells[7].c_str()) == 0.0) return cycle;
+  }
+  return -1;
+}
+
+bool runTrials(const TrialContext& t) {
+  nlohmann::json base = nlohmann::json::parse(readFile(t.opt.scenario), nullptr, false);
+  if (base.is_discarded()) return false;  // (it parsed before; the file changed meanwhile)
+  std::vector<TrialRow> rows;
+  const bool tty = isatty(fileno(stderr));
+  for (int seed = 1; seed <= t.opt.trials; ++seed) {
+    if (tty) fmt::print(stderr, "\rsimulate: trial {}/{}", seed, t.opt.trials);
+    // The seed moves the random obstacles and the noise; explicit obstacles stay.
+    nlohmann::json scenario = base;
+    scenario["seed"] = seed;
+    if (scenario.contains("obstacles"))
+      for (auto& o : scenario["obstacles"])
+        if (o.contains("random")) o["random"]["seed"] = seed;
+    const fs::path dir = t.out / "trials" / fmt::format("seed-{}", seed);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    std::ofstream(dir / "scenario.json") << scenario.dump(2) << "\n";
+    const int cycles = scenario.value("duration", 600);
+    const std::string run = fmt::format("ROBOCHART_SCENARIO={} ROBOCHART_OUT={} {} --fast --quiet --cycles {} --trace {}",
+                                        quote((dir / "scenario.json").string()), quote(dir.string()),
+                                        quote(t.program.string()), cycles, quote((dir / "trace.txt").string()));
+    const int status = runCommand(run, true);
+    TrialRow row;
+    row.seed = seed;
+    std::vector<std::string> events;
+    {
+      std::ifstream in(dir / "trace.txt");
+      for (std::string line; std::getline(in, line);)
+        if (!line.empty()) events.push_back(line);
+    }
+    semantics::ReplayResult replay = semantics::replayTrace(t.model, events);
+    row.conforms = status == 0 && replay.error.empty() && replay.conforms;
+    nlohmann::json summary = nlohmann::json::parse(readFile(dir / "summary.json"), nullptr, false);
+    if (!summary.is_discarded() && summary.contains("robots") && !summary["robots"].empty()) {
+      const auto& robot = summary["robots"][0];
+      row.collisions = robot.value("collisions", 0);
+      if (robot.contains("events")) {
+        const auto& ev = robot["events"];
+        if (ev.contains("found")) {
+          row.found = true;
+          row.foundCycle = ev["found"].value("first_cycle", -1);
+        }
+        if (ev.contains("cmd")) row.cmdCycle = ev["cmd"].value("first_cycle", -1);
+      }
+    }
+    if (row.cmdCycle >= 0) {
+      const int still = firstStillCycle(readFile(dir / "run.csv"), row.cmdCycle);
+      row.cyclesToStop = still < 0 ? -1 : still - row.cmdCycle;
+    }
+    rows.push_back(row);
+  }
+  if (tty) fmt::print(stderr, "\r\033[K");
+  std::string csv = "seed,found,found_cycle,collisions,cmd_cycle,cycles_from_cmd_to_stop,trace_conforms\n";
+  int found = 0, collisions = 0, conforming = 0, worstStop = -1;
+  long foundCycles = 0;
+  for (const auto& r : rows) {
+    csv += fmt::format("{},{},{},{},{},{},{}\n", r.seed, r.found ? "yes" : "no", r.foundCycle, r.collisions, r.cmdCycle,
+                       r.cyclesToStop, r.conforms ? "yes" : "no");
+    if (r.found) {
+      ++found;
+      foundCycles += r.foundCycle;
+    }
+    collisions += r.collisions;
+    if (r.conforms) ++conforming;
+    worstStop = std::max(worstStop, r.cyclesToStop);
+  }
+  std::ofstream(t.out / "trials.csv") << csv;
+  fmt::print("simulate: {} trials: station found in {} (mean cycle {}), {} collision{}, cmd to standstill at most {} "
+             "cycle{}, {} of {} traces conform\n",
+             rows.size(), found, found ? std::to_string(foundCycles / found) : std::string("-"), collisions,
+             collisions == 1 ? "" : "s", worstStop, worstStop == 1 ? "" : "s", conforming, rows.size());
+  fmt::print("wrote {}\n", (t.out / "trials.csv").string());
+  return conforming == static_cast<int>(rows.size());
 }
 
 int runSimulate(const SimulateOptions& opt) {
@@ -238,7 +356,12 @@ int runSimulate(const SimulateOptions& opt) {
   fmt::print("wrote {}\n", (out / "trace.txt").string());
   for (const char* f : {"run.csv", "trajectory.svg", "timeline.svg", "summary.json"})
     if (fs::exists(out / f)) fmt::print("wrote {}\n", (out / f).string());
-  return conforms && status == 0 ? kExitOk : kExitModelErrors;
+  bool allGood = conforms && status == 0;
+  if (opt.trials > 0) {
+    TrialContext context{opt, *built.system, binary / generated.programName, out};
+    allGood = runTrials(context) && allGood;
+  }
+  return allGood ? kExitOk : kExitModelErrors;
 }
 
 }  // namespace
@@ -253,6 +376,8 @@ void addSimulateCommand(CLI::App& app, Action& run) {
   cmd->add_option("--platform", opt->platform, "the platform code (default: the project's platform/ folder)");
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a constant, after the scenario's");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
+  cmd->add_option("--trials", opt->trials, "also run seeds 1..N (random obstacles, noise) and write trials.csv")
+      ->check(CLI::Range(0, 100000));
   cmd->callback([opt, &run] { run = [opt] { return runSimulate(*opt); }; });
 }
 

@@ -4,6 +4,7 @@
 // the records (after `cmd` the robot stands still in that very cycle). One build, reused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -58,6 +59,26 @@ TEST(Simulate, ExplorationRobotRunsConformsAndIsReproducible) {
   ASSERT_EQ(second.status, 0) << second.output;
   for (const char* f : {"trace.txt", "run.csv", "trajectory.svg", "timeline.svg", "summary.json"})
     EXPECT_EQ(fileText(p.dir / "one" / f), fileText(p.dir / "two" / f)) << f;
+
+  // Trials: one run per seed (random obstacles move), a table, every trace conforming.
+  auto trials = runRobochart(args + p.path() + "/trials --trials 3");
+  ASSERT_EQ(trials.status, 0) << trials.output;
+  const std::string table = fileText(p.dir / "trials" / "trials.csv");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 4) << table;
+  EXPECT_EQ(table.find(",no\n"), std::string::npos) << "a trace that does not conform:\n" << table;
+
+  // R2 on the default scenario: at the station the robot flashes and stops, then still accepts
+  // cmd (and stops at once, R1).
+  auto station = runRobochart("simulate " + robot + " --no-warnings --scenario " + robot +
+                              "/scenarios/default.json -o " + p.path() + "/default");
+  ASSERT_EQ(station.status, 0) << station.output;
+  const std::string events = fileText(p.dir / "default" / "trace.txt");
+  const auto found = events.find("ExplorationRobot::VCModule::found.in\n");
+  ASSERT_NE(found, std::string::npos) << "the station is found in the default scenario";
+  const std::string flashAndStop =
+      "ExplorationRobot::VCModule::found.in\nExplorationRobot::VCModule::flash.out\nExplorationRobot::VCModule::StopCall\n";
+  EXPECT_EQ(events.substr(found, flashAndStop.size()), flashAndStop);
+  EXPECT_NE(events.find("ExplorationRobot::VCModule::cmd.in", found), std::string::npos);
 
   // A scenario with a mistake is reported with its place, before anything is built.
   TempProject bad(Files{{"bad.json", R"({"duration": -5})"}}, "rc-simulate-bad");
