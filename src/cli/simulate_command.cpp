@@ -129,6 +129,24 @@ set_target_properties({0} PROPERTIES CXX_STANDARD 20)
                      program);
 }
 
+// Runs the controller program on `scenario` for `cycles` cycles, writing its files into `dir`
+// (trace.txt from the program, the others from the simulator at its end); its exit status.
+int runController(const fs::path& program, const fs::path& scenario, const fs::path& dir, int cycles, bool quiet) {
+  return runCommand(fmt::format("ROBOCHART_SCENARIO={} ROBOCHART_OUT={} {} --fast --quiet --cycles {} --trace {}",
+                                quote(fs::absolute(scenario).string()), quote(dir.string()), quote(program.string()),
+                                cycles, quote((dir / "trace.txt").string())),
+                    quiet);
+}
+
+// The events of a trace file, one per line.
+std::vector<std::string> readEvents(const fs::path& trace) {
+  std::vector<std::string> events;
+  std::ifstream in(trace);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) events.push_back(line);
+  return events;
+}
+
 // --- trials: one run per seed, and a table -------------------------------------------------
 
 struct TrialContext {
@@ -187,19 +205,10 @@ bool runTrials(const TrialContext& t) {
     fs::create_directories(dir, ec);
     std::ofstream(dir / "scenario.json") << scenario.dump(2) << "\n";
     const int cycles = scenario.value("duration", 600);
-    const std::string run = fmt::format("ROBOCHART_SCENARIO={} ROBOCHART_OUT={} {} --fast --quiet --cycles {} --trace {}",
-                                        quote((dir / "scenario.json").string()), quote(dir.string()),
-                                        quote(t.program.string()), cycles, quote((dir / "trace.txt").string()));
-    const int status = runCommand(run, true);
+    const int status = runController(t.program, dir / "scenario.json", dir, cycles, true);
     TrialRow row;
     row.seed = seed;
-    std::vector<std::string> events;
-    {
-      std::ifstream in(dir / "trace.txt");
-      for (std::string line; std::getline(in, line);)
-        if (!line.empty()) events.push_back(line);
-    }
-    semantics::ReplayResult replay = semantics::replayTrace(t.model, events);
+    semantics::ReplayResult replay = semantics::replayTrace(t.model, readEvents(dir / "trace.txt"));
     row.conforms = status == 0 && replay.error.empty() && replay.conforms;
     nlohmann::json summary = nlohmann::json::parse(readFile(dir / "summary.json"), nullptr, false);
     if (!summary.is_discarded() && summary.contains("robots") && !summary["robots"].empty()) {
@@ -321,19 +330,11 @@ int runSimulate(const SimulateOptions& opt) {
   const fs::path trace = out / "trace.txt";
   const int cycles = scenario.scenario->durationCycles;
   fmt::print(stderr, "simulate: running {} cycles of {:.0f} ms\n", cycles, scenario.scenario->cycleSeconds * 1000);
-  const std::string run = fmt::format("ROBOCHART_SCENARIO={} ROBOCHART_OUT={} {} --fast --quiet --cycles {} --trace {}",
-                                      quote(fs::absolute(opt.scenario).string()), quote(out.string()),
-                                      quote((binary / generated.programName).string()), cycles, quote(trace.string()));
-  const int status = runCommand(run, false);
+  const int status = runController(binary / generated.programName, opt.scenario, out, cycles, false);
   if (status == 2 || status >= 128) return fail(fmt::format("the controller program stopped (status {})", status), kExitModelErrors);
 
   // The trace, replayed on the module's timed semantics with concrete values.
-  std::vector<std::string> events;
-  {
-    std::ifstream in(trace);
-    for (std::string line; std::getline(in, line);)
-      if (!line.empty()) events.push_back(line);
-  }
+  const std::vector<std::string> events = readEvents(trace);
   BuildRequest request;
   request.element = module;
   request.timed = true;

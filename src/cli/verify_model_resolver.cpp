@@ -16,22 +16,8 @@ std::string channelOfEvent(std::string_view event, std::vector<std::string>* fie
   std::size_t scope = event.rfind("::");
   std::size_t dot = event.find('.', scope == std::string_view::npos ? 0 : scope + 2);
   if (dot == std::string_view::npos) return std::string(event);
-  if (fields) {
-    // Fields are separated by dots outside brackets: `(1, 2)`, `<0, 1>` and `{…}` stay whole.
-    std::string current;
-    int depth = 0;
-    for (char ch : event.substr(dot + 1)) {
-      if (ch == '(' || ch == '<' || ch == '{') ++depth;
-      if (ch == ')' || ch == '>' || ch == '}') --depth;
-      if (ch == '.' && depth == 0) {
-        fields->push_back(current);
-        current.clear();
-      } else {
-        current += ch;
-      }
-    }
-    fields->push_back(current);
-  }
+  if (fields)
+    for (auto part : semantics::splitOutsideBrackets(event.substr(dot + 1), '.')) fields->emplace_back(part);
   return std::string(event.substr(0, dot));
 }
 
@@ -41,24 +27,11 @@ namespace {
 // `Pkg_Enum_Lit`, `(1, 2)`) as a name whose text prints back to the same spelling.
 csp::Value fieldValue(const std::string& text);
 
-// The comma-separated items of `(…)`, `<…>` or `{…}` (text without the brackets), split at the
-// top level only.
+// The comma-separated items of `(…)`, `<…>` or `{…}` (text without the brackets).
 std::vector<csp::Value> itemsOf(const std::string& inner) {
   std::vector<csp::Value> items;
   if (inner.empty()) return items;
-  int depth = 0;
-  std::string current;
-  for (char ch : inner) {
-    if (ch == '(' || ch == '<' || ch == '{') ++depth;
-    if (ch == ')' || ch == '>' || ch == '}') --depth;
-    if (ch == ',' && depth == 0) {
-      items.push_back(fieldValue(current));
-      current.clear();
-    } else if (!(ch == ' ' && current.empty())) {
-      current += ch;
-    }
-  }
-  items.push_back(fieldValue(current));
+  for (auto part : semantics::splitOutsideBrackets(inner, ',')) items.push_back(fieldValue(std::string(part)));
   return items;
 }
 

@@ -44,7 +44,7 @@ struct StepperSetup {
   bool timed = false;
   // Shared variables of the system: VarDecl → slot in Config::shared.
   std::map<const ast::Decl*, int> sharedSlots;
-  // Per shared slot: are writes visible events (Structure::setChannels)?
+  // Per shared slot: are writes visible events (Structure::setChannels)? Empty when none is.
   std::vector<bool> visibleSlots;
   // Per instance, per shared slot: the index of the instance's copy in Config::copies, or -1
   // (the slot does not propagate: everyone uses Config::shared directly).

@@ -146,7 +146,9 @@ class System final : public RoboChartSystem {
     setup.timed = options_.timed;
     setup.sharedSlots = s_->sharedSlots;
     setup.visibleStates = options_.visibleStates;
-    for (int ch : s_->setChannels) setup.visibleSlots.push_back(ch != kNone);
+    // Left empty when no write is visible: the stepper then skips the check on every assignment.
+    if (std::any_of(s_->setChannels.begin(), s_->setChannels.end(), [](int ch) { return ch != kNone; }))
+      for (int ch : s_->setChannels) setup.visibleSlots.push_back(ch != kNone);
     setup.copyIndex.assign(s_->instances.size(), std::vector<int>(s_->shared.size(), -1));
     for (std::size_t slot = 0; slot < s_->shared.size(); ++slot)
       setup.latchOutputs = setup.latchOutputs || propagates(static_cast<int>(slot));

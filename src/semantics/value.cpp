@@ -193,28 +193,26 @@ std::optional<std::int64_t> parseInteger(std::string_view text) {
   return n;
 }
 
-// Splits "(a, b, (c, d))" into its top-level parts.
-std::optional<std::vector<std::string_view>> tupleParts(std::string_view text) {
-  if (text.size() < 2 || text.front() != '(' || text.back() != ')') return std::nullopt;
+}  // namespace
+
+std::vector<std::string_view> splitOutsideBrackets(std::string_view text, char sep) {
   std::vector<std::string_view> parts;
   int depth = 0;
-  std::size_t start = 1;
-  for (std::size_t k = 1; k + 1 < text.size(); ++k) {
-    char ch = text[k];
-    if (ch == '(') ++depth;
-    if (ch == ')') --depth;
-    if (ch == ',' && depth == 0) {
+  std::size_t start = 0;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char ch = text[k];
+    if (ch == '(' || ch == '<' || ch == '{') ++depth;
+    if (ch == ')' || ch == '>' || ch == '}') --depth;
+    if (ch == sep && depth == 0) {
       parts.push_back(text.substr(start, k - start));
       start = k + 1;
     }
   }
-  parts.push_back(text.substr(start, text.size() - 1 - start));
+  parts.push_back(text.substr(start));
   for (auto& part : parts)
     while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
   return parts;
 }
-
-}  // namespace
 
 std::optional<Value> parseEventValue(std::string_view text, const sema::Type* type, const sema::Model& model,
                                      bool concreteReals) {
@@ -259,11 +257,12 @@ std::optional<Value> parseEventValue(std::string_view text, const sema::Type* ty
       return v;
     }
     case sema::TypeKind::Product: {
-      auto parts = tupleParts(text);
-      if (!parts || parts->size() != type->args.size()) return std::nullopt;
+      if (text.size() < 2 || text.front() != '(' || text.back() != ')') return std::nullopt;
+      const auto parts = splitOutsideBrackets(text.substr(1, text.size() - 2), ',');
+      if (parts.size() != type->args.size()) return std::nullopt;
       std::vector<Value> elems;
-      for (std::size_t k = 0; k < parts->size(); ++k) {
-        auto v = parseEventValue((*parts)[k], type->args[k], model, concreteReals);
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        auto v = parseEventValue(parts[k], type->args[k], model, concreteReals);
         if (!v) return std::nullopt;
         elems.push_back(std::move(*v));
       }

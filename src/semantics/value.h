@@ -70,6 +70,10 @@ std::size_t hashValue(const Value& v);
 // sequences; records as value.cpp documents. Enumeration and record names come from
 // `model.qualifiedName`.
 std::string toEventString(const Value& v, const sema::Model& model);
+// The parts of an event name or value spelling separated by `sep` outside brackets: `(1, 2)`,
+// `<0, 1>` and `{…}` stay whole. Leading spaces of each part are dropped (`(a, b)` → `a`, `b`).
+std::vector<std::string_view> splitOutsideBrackets(std::string_view text, char sep);
+
 // The inverse of toEventString for a value of `type` (bool, nat, int, real, enumerations, given
 // types, and tuples of those): the value a recorded trace spells `text`, or nullopt when `text`
 // is not such a value. `concreteReals`: a `real` reads as a double (else as an integer).
