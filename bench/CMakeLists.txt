@@ -19,3 +19,65 @@ target_link_libraries(bench_refinement PRIVATE rc_check benchmark::benchmark)
 add_executable(bench_sim sim_bench.cpp)
 target_include_directories(bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_sim PRIVATE rc_sim benchmark::benchmark)
+
+# Issue 6: the exploration robot's Movement as `robochart generate` writes it, by hand as an
+# enum/switch, and with Boost.Statechart (bench/codegen/). The generated code is produced here
+# at build time by this build's robochart, from the model, into the build folder.
+find_package(Boost QUIET)
+if(Boost_FOUND)
+  # The model's constants: given to `generate --set` and to the two hand-written variants.
+  set(rc_movement_turning_period 2)
+  set(rc_movement_out_period 2)
+  set(rc_movement_battery_life 300)
+  set(rc_movement_stuck_dist 1)
+  set(rc_movement_model ${PROJECT_SOURCE_DIR}/examples/exploration-robot)
+  file(GLOB_RECURSE rc_movement_model_files CONFIGURE_DEPENDS
+       ${rc_movement_model}/*.rct ${rc_movement_model}/*.assertions)
+  set(rc_movement_out ${CMAKE_CURRENT_BINARY_DIR}/codegen-vcmodule)
+  # A stamp, because generate leaves unchanged files untouched (their times would never pass the
+  # robochart binary's and the command would run on every build).
+  add_custom_command(
+    OUTPUT ${rc_movement_out}/generate.stamp
+    BYPRODUCTS ${rc_movement_out}/generated/module.h ${rc_movement_out}/generated/machines.h
+               ${rc_movement_out}/generated/channels.h ${rc_movement_out}/generated/platform.h
+               ${rc_movement_out}/generated/types.h ${rc_movement_out}/generated/functions.h
+    COMMAND $<TARGET_FILE:robochart> generate ${rc_movement_model} --module VCModule -o ${rc_movement_out}
+            --set turningPeriod=${rc_movement_turning_period} --set outPeriod=${rc_movement_out_period}
+            --set batteryLife=${rc_movement_battery_life} --set stuckDist=${rc_movement_stuck_dist}
+    COMMAND ${CMAKE_COMMAND} -E touch ${rc_movement_out}/generate.stamp
+    DEPENDS robochart ${rc_movement_model_files}
+    COMMENT "robochart generate: module VCModule of the exploration robot, for bench_codegen"
+    VERBATIM)
+  add_custom_target(rc_bench_movement_generate DEPENDS ${rc_movement_out}/generate.stamp)
+
+  # One object library per variant, shared by the benchmark and the size programs (so each
+  # variant's compile and object can be measured alone: scripts/bench-codegen.sh).
+  add_library(rc_bench_movement_inputs OBJECT codegen/movement_inputs.cpp)
+  add_library(rc_bench_movement_generated OBJECT codegen/generated_movement.cpp)
+  target_include_directories(rc_bench_movement_generated PRIVATE
+    ${rc_movement_out}/generated ${rc_movement_out}/runtime)
+  add_dependencies(rc_bench_movement_generated rc_bench_movement_generate)
+  add_library(rc_bench_movement_switch OBJECT codegen/switch_movement.cpp)
+  add_library(rc_bench_movement_statechart OBJECT codegen/statechart_movement.cpp)
+  target_link_libraries(rc_bench_movement_statechart PRIVATE Boost::headers)
+  foreach(variant generated switch statechart)
+    target_compile_definitions(rc_bench_movement_${variant} PRIVATE
+      RC_BENCH_TURNING_PERIOD=${rc_movement_turning_period} RC_BENCH_OUT_PERIOD=${rc_movement_out_period}
+      RC_BENCH_BATTERY_LIFE=${rc_movement_battery_life} RC_BENCH_STUCK_DIST=${rc_movement_stuck_dist}.0)
+  endforeach()
+
+  add_executable(bench_codegen codegen/codegen_bench.cpp)
+  target_link_libraries(bench_codegen PRIVATE rc_bench_movement_inputs rc_bench_movement_generated
+    rc_bench_movement_switch rc_bench_movement_statechart benchmark::benchmark)
+
+  foreach(variant generated switch statechart)
+    add_executable(bench_codegen_size_${variant} codegen/size_main.cpp)
+    string(SUBSTRING ${variant} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${variant} 1 -1 rest)
+    target_compile_definitions(bench_codegen_size_${variant} PRIVATE RC_BENCH_RUN=run${first}${rest})
+    target_link_libraries(bench_codegen_size_${variant} PRIVATE rc_bench_movement_inputs rc_bench_movement_${variant})
+  endforeach()
+else()
+  message(STATUS "Boost not found: bench_codegen (generated code vs switch vs Boost.Statechart) is not built")
+endif()

@@ -7,7 +7,7 @@ packages=(
   g++ cmake make ninja-build pkg-config
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libbox2d-dev
+  libbox2d-dev libboost-dev
 )
 optional=(clang libclang-rt-14-dev python3)
 

@@ -29,5 +29,12 @@ rc_test_binary(check LABEL quick DEPS rc_check)
 rc_test_binary(csp LABEL quick DEPS rc_csp)
 rc_test_binary(semantics LABEL quick DEPS rc_semantics)
 rc_test_binary(semantics_values LABEL quick DEPS rc_semantics)
-rc_test_binary(codegen LABEL quick DEPS rc_codegen rc_sema)
+rc_test_binary(codegen LABEL codegen DEPS rc_codegen rc_sema)
 rc_test_binary(sim LABEL quick DEPS rc_sim)
+
+# The generated-code corpus test builds all modules in one folder of the build tree (kept, so a
+# rerun recompiles nothing). Its long suite is a ctest of its own with the label `long`, left out
+# of `make test` and run by `make test-long`.
+target_compile_definitions(test_codegen PRIVATE RC_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/codegen-work")
+add_test(NAME codegen_corpus_long COMMAND test_codegen --gtest_filter=CodegenCorpusLong.*)
+set_tests_properties(codegen_corpus_long PROPERTIES LABELS long ENVIRONMENT RC_CODEGEN_LONG=1 TIMEOUT 3600)

@@ -14,6 +14,7 @@
 #include "cli/verify_project.h"
 #include "cli/verify_report.h"
 #include "cli/verify_target.h"
+#include "semantics/value.h"
 #include "sema/suggest.h"
 #include "semantics/replay.h"
 
@@ -54,7 +55,9 @@ bool readTrace(const std::string& path, std::vector<TraceLine>& out, std::string
     if (begin == std::string::npos) continue;
     auto end = text.find_last_not_of(" \t\r");
     std::string event = text.substr(begin, end - begin + 1);
-    if (event.find_first_of(" \t") != std::string::npos) {
+    // Values spell spaces inside brackets (`receive.in.(0, 1)`, `s.in.<1.5, 2>`); only a space
+    // outside them separates two events.
+    if (event.find('\t') != std::string::npos || semantics::splitOutsideBrackets(event, ' ').size() > 1) {
       error = fmt::format("{}:{}:{}: one event per line, but this line holds '{}'", path, line, begin + 1, event);
       return false;
     }

@@ -1,5 +1,5 @@
 // `robochart generate PATH... --module NAME -o DIR [--types native|exact] [--platform DIR]
-// [--set NAME=VALUE]`: a self-contained CMake project with the C++ code of one module
+// [--set NAME=VALUE] [--seq-capacity N]`: a self-contained CMake project with the C++ code of one module
 // (docs/generate.md). Generated files are rewritten; the user's platform files are written once.
 #include <fmt/format.h>
 #include <unistd.h>
@@ -23,6 +23,7 @@ struct GenerateCommandOptions {
   std::string types = "native";
   std::string platform;
   std::vector<std::string> sets;
+  std::size_t seqCapacity = 16;
 };
 
 int fail(const std::string& message, int status) {
@@ -42,6 +43,7 @@ int runGenerate(const GenerateCommandOptions& opt) {
   codegen::GenerateOptions options;
   options.types = opt.types == "exact" ? codegen::TypeMode::Exact : codegen::TypeMode::Native;
   options.sets = *sets;
+  options.seqCapacity = opt.seqCapacity;
   options.roots = rootFolders(opt.paths);
   if (!opt.platform.empty()) options.platformDir = std::filesystem::absolute(opt.platform).lexically_normal().string();
   codegen::GeneratedProject generated;
@@ -78,6 +80,9 @@ void addGenerateCommand(CLI::App& app, Action& run) {
       ->check(CLI::IsMember({"native", "exact"}));
   cmd->add_option("--platform", opt->platform, "folder of the user's platform code (default DIR/platform)");
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a constant (Stm::c=2) or a type bound");
+  cmd->add_option("--seq-capacity", opt->seqCapacity,
+                  "native types: the most elements a sequence or set holds (default 16); more is reported at run time")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20));
   cmd->callback([opt, &run] { run = [opt] { return runGenerate(*opt); }; });
 }
 

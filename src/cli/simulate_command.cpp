@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/simulate_progress.h"
 #include "cli/simulator_sources.h"
 #include "cli/verify_build.h"
 #include "cli/verify_project.h"
@@ -130,12 +131,14 @@ set_target_properties({0} PROPERTIES CXX_STANDARD 20)
 }
 
 // Runs the controller program on `scenario` for `cycles` cycles, writing its files into `dir`
-// (trace.txt from the program, the others from the simulator at its end); its exit status.
-int runController(const fs::path& program, const fs::path& scenario, const fs::path& dir, int cycles, bool quiet) {
-  return runCommand(fmt::format("ROBOCHART_SCENARIO={} ROBOCHART_OUT={} {} --fast --quiet --cycles {} --trace {}",
+// (trace.txt from the program, the others from the simulator at its end); its exit status. On a
+// terminal a progress bar shows the cycles run (simulate_progress.h).
+int runController(const fs::path& program, const fs::path& scenario, const fs::path& dir, int cycles, bool quiet,
+                  const ProgressLabel& label = {}) {
+  return runWithProgress(fmt::format("ROBOCHART_SCENARIO={} ROBOCHART_OUT={} {} --fast --quiet --cycles {} --trace {}",
                                 quote(fs::absolute(scenario).string()), quote(dir.string()), quote(program.string()),
                                 cycles, quote((dir / "trace.txt").string())),
-                    quiet);
+                         quiet, label);
 }
 
 // The events of a trace file, one per line.
@@ -166,6 +169,7 @@ struct TrialRow {
   bool found = false;
   int foundCycle = -1;
   int collisions = 0;
+  int headOnCollisions = 0;  // driving forward into an obstacle, wall or robot (R3 says: never)
   int cmdCycle = -1;
   int cyclesToStop = -1;  // from the cmd cycle to the first cycle with both wheels still
   bool conforms = false;
@@ -191,7 +195,7 @@ bool runTrials(const TrialContext& t) {
   nlohmann::json base = nlohmann::json::parse(readFile(t.opt.scenario), nullptr, false);
   if (base.is_discarded()) return false;  // (it parsed before; the file changed meanwhile)
   std::vector<TrialRow> rows;
-  const bool tty = isatty(fileno(stderr));
+  const bool tty = progressBarWanted();
   for (int seed = 1; seed <= t.opt.trials; ++seed) {
     if (tty) fmt::print(stderr, "\rsimulate: trial {}/{}", seed, t.opt.trials);
     // The seed moves the random obstacles and the noise; explicit obstacles stay.
@@ -205,7 +209,7 @@ bool runTrials(const TrialContext& t) {
     fs::create_directories(dir, ec);
     std::ofstream(dir / "scenario.json") << scenario.dump(2) << "\n";
     const int cycles = scenario.value("duration", 600);
-    const int status = runController(t.program, dir / "scenario.json", dir, cycles, true);
+    const int status = runController(t.program, dir / "scenario.json", dir, cycles, true, {seed, t.opt.trials});
     TrialRow row;
     row.seed = seed;
     semantics::ReplayResult replay = semantics::replayTrace(t.model, readEvents(dir / "trace.txt"));
@@ -214,6 +218,7 @@ bool runTrials(const TrialContext& t) {
     if (!summary.is_discarded() && summary.contains("robots") && !summary["robots"].empty()) {
       const auto& robot = summary["robots"][0];
       row.collisions = robot.value("collisions", 0);
+      row.headOnCollisions = robot.value("head_on_collisions", 0);
       if (robot.contains("events")) {
         const auto& ev = robot["events"];
         if (ev.contains("found")) {
@@ -230,25 +235,27 @@ bool runTrials(const TrialContext& t) {
     rows.push_back(row);
   }
   if (tty) fmt::print(stderr, "\r\033[K");
-  std::string csv = "seed,found,found_cycle,collisions,cmd_cycle,cycles_from_cmd_to_stop,trace_conforms\n";
-  int found = 0, collisions = 0, conforming = 0, worstStop = -1;
+  std::string csv =
+      "seed,found,found_cycle,collisions,head_on_collisions,cmd_cycle,cycles_from_cmd_to_stop,trace_conforms\n";
+  int found = 0, collisions = 0, headOn = 0, conforming = 0, worstStop = -1;
   long foundCycles = 0;
   for (const auto& r : rows) {
-    csv += fmt::format("{},{},{},{},{},{},{}\n", r.seed, r.found ? "yes" : "no", r.foundCycle, r.collisions, r.cmdCycle,
-                       r.cyclesToStop, r.conforms ? "yes" : "no");
+    csv += fmt::format("{},{},{},{},{},{},{},{}\n", r.seed, r.found ? "yes" : "no", r.foundCycle, r.collisions,
+                       r.headOnCollisions, r.cmdCycle, r.cyclesToStop, r.conforms ? "yes" : "no");
     if (r.found) {
       ++found;
       foundCycles += r.foundCycle;
     }
     collisions += r.collisions;
+    headOn += r.headOnCollisions;
     if (r.conforms) ++conforming;
     worstStop = std::max(worstStop, r.cyclesToStop);
   }
   std::ofstream(t.out / "trials.csv") << csv;
-  fmt::print("simulate: {} trials: station found in {} (mean cycle {}), {} collision{}, cmd to standstill at most {} "
-             "cycle{}, {} of {} traces conform\n",
+  fmt::print("simulate: {} trials: station found in {} (mean cycle {}), {} collision{} ({} head-on), cmd to standstill "
+             "at most {} cycle{}, {} of {} traces conform\n",
              rows.size(), found, found ? std::to_string(foundCycles / found) : std::string("-"), collisions,
-             collisions == 1 ? "" : "s", worstStop, worstStop == 1 ? "" : "s", conforming, rows.size());
+             collisions == 1 ? "" : "s", headOn, worstStop, worstStop == 1 ? "" : "s", conforming, rows.size());
   fmt::print("wrote {}\n", (t.out / "trials.csv").string());
   return conforming == static_cast<int>(rows.size());
 }

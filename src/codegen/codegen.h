@@ -9,6 +9,7 @@
 // names as `verify` and `animate`. What it cannot translate is a diagnostic, never a crash.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,9 @@ struct GenerateOptions {
   // Where the user's platform code lives; empty: `platform/` inside the project. A path
   // relative to the output folder or absolute.
   std::string platformDir;
+  // Native mode: the capacity of every sequence, set and function override table (`--seq-capacity`);
+  // a run that needs more stops with a report. Exact mode uses the checker's bounds instead.
+  std::size_t seqCapacity = 16;
 };
 
 struct GeneratedFile {

@@ -43,9 +43,170 @@ std::string enumLiteral(DefScope& s, const Decl* lit, SourceRange range) {
   return enumTypeName(s.model, e) + "::" + identifier(lit->name.text);
 }
 
+std::string cppOf(DefScope& s, const sema::Type* t) { return cppType(s.model, t, s.exact); }
+
+bool isStructured(const sema::Type* t) {
+  return t && (t->kind == TypeKind::Product || t->kind == TypeKind::Record || t->kind == TypeKind::Seq ||
+               t->kind == TypeKind::Set || t->kind == TypeKind::Function);
+}
+
+const Expr* stripParens(const Expr* e) {
+  while (e && e->kind == ExprKind::Paren && !e->ops.empty()) e = e->ops[0].get();
+  return e;
+}
+
+std::string binderRef(DefScope& s, const Name* b) {
+  for (auto it = s.binders.rbegin(); it != s.binders.rend(); ++it)
+    if (it->first == b) return it->second;
+  return {};
+}
+
+std::string freshBinder(DefScope& s, const Name& name) {
+  return "b" + std::to_string(s.freshNames++) + "_" + identifier(name.text);
+}
+
+// A user function as a value (`override(addOne, {(| 0, 2 |)})`): a robochart::Fn calling it.
+std::string functionValue(DefScope& s, const FunctionDecl& fn, const sema::Type* type, SourceRange range) {
+  if (!type || type->kind != TypeKind::Function || type->args.size() != 2 || cppOf(s, type).empty())
+    return unsupported(s, range, "the function '" + fn.name.text + "' as a value of this type");
+  s.functions.insert(&fn);
+  const std::string a = cppOf(s, type->args[0]), r = cppOf(s, type->args[1]);
+  std::string args;
+  for (std::size_t k = 0; k < fn.params.size(); ++k)
+    args += (k ? ", " : "") + (fn.params.size() == 1 ? std::string("arg") : "std::get<" + std::to_string(k) + ">(arg)");
+  return cppOf(s, type) + "(+[](const " + a + "& arg, " + r + "& out) -> bool {\n        out = fn::" + identifier(fn.name.text) +
+         "(" + args + ");\n        return true;\n      })";
+}
+
+// `lambda x : A, y : B | P @ e` as a robochart::Fn whose base is a plain function of the
+// arguments (a tuple when there are several); it may read constants and call functions, not the
+// machine's variables, so its value does not change after it is formed (the semantics' graph).
+std::string lambdaValue(DefScope& s, const Expr& e) {
+  const sema::Type* type = s.model.typeOf(e);
+  if (!type || type->kind != TypeKind::Function || type->args.size() != 2 || cppOf(s, type).empty())
+    return unsupported(s, e.range, "a lambda of type " + sema::typeToString(type));
+  const std::string a = cppOf(s, type->args[0]), r = cppOf(s, type->args[1]);
+  std::string body = cppOf(s, type) + "(+[](const " + a + "& arg, " + r + "& out) -> bool {\n";
+  const std::size_t mark = s.binders.size();
+  for (std::size_t k = 0; k < e.binders.size(); ++k) {
+    const std::string name = freshBinder(s, e.binders[k].name);
+    body += "        const auto& " + name + " = " +
+            (e.binders.size() == 1 ? std::string("arg") : "std::get<" + std::to_string(k) + ">(arg)") + ";\n        (void)" + name + ";\n";
+    s.binders.emplace_back(&e.binders[k].name, name);
+  }
+  ++s.lambdaDepth;
+  if (!e.ops.empty() && e.ops[0]) body += "        if (!(" + emitExpr(s, *e.ops[0]) + ")) return false;\n";
+  body += "        out = " + emitExprAs(s, *e.ops[1], type->args[1]) + ";\n        return true;\n      })";
+  --s.lambdaDepth;
+  s.binders.resize(mark);
+  return body;
+}
+
+// `let x == v @ body`: an immediately invoked C++ lambda with one constant per binding.
+std::string letValue(DefScope& s, const Expr& e) {
+  const std::size_t mark = s.binders.size();
+  std::string out = "[&]() {\n";
+  for (const LetBinding& lb : e.lets) {
+    auto bt = s.model.binderType.find(&lb.name);
+    const sema::Type* t = bt != s.model.binderType.end() ? bt->second : s.model.typeOf(*lb.value);
+    std::string cpp = cppOf(s, t);
+    const std::string name = freshBinder(s, lb.name);
+    out += "        const " + (cpp.empty() ? std::string("auto") : cpp) + " " + name + " = " + emitExprAs(s, *lb.value, t) +
+           ";\n        (void)" + name + ";\n";
+    s.binders.emplace_back(&lb.name, name);
+  }
+  out += "        return " + emitExprAs(s, *e.ops[0], s.model.typeOf(e)) + ";\n      }()";
+  s.binders.resize(mark);
+  return out;
+}
+
+// `<a, b>`, `{a, b}`: the container type from the literal's type, else from where it goes.
+std::string collectionLiteral(DefScope& s, const Expr& e, const sema::Type* hint) {
+  const sema::Type* type = s.model.typeOf(e);
+  std::string cpp = cppOf(s, type);
+  if (cpp.empty() && hint) {
+    type = hint;
+    cpp = cppOf(s, type);
+  }
+  if (cpp.empty() || !type || type->args.empty()) return unsupported(s, e.range, "a literal of type " + sema::typeToString(type));
+  std::string out = cpp + "{";
+  for (std::size_t k = 0; k < e.ops.size(); ++k) out += (k ? ", " : "") + emitExprAs(s, *e.ops[k], type->args[0]);
+  return out + "}";
+}
+
+std::string tupleLiteral(DefScope& s, const Expr& e, const sema::Type* hint) {
+  const sema::Type* type = s.model.typeOf(e);
+  if (cppOf(s, type).empty() && hint) type = hint;
+  const std::string cpp = cppOf(s, type);
+  if (cpp.empty() || !type || type->kind != TypeKind::Product || type->args.size() != e.ops.size())
+    return unsupported(s, e.range, "a tuple of type " + sema::typeToString(type));
+  std::string out = cpp + "(";
+  for (std::size_t k = 0; k < e.ops.size(); ++k) out += (k ? ", " : "") + emitExprAs(s, *e.ops[k], type->args[k]);
+  return out + ")";
+}
+
+std::string recordLiteral(DefScope& s, const Expr& e) {
+  const auto* r = as<RecordDecl>(s.model.target(e.name));
+  if (!r) return unsupported(s, e.range, "this record literal");
+  const std::string t = recordTypeName(s.model, r);
+  std::string out = "[&]() {\n        " + t + " r{};\n";
+  for (std::size_t k = 0; k < e.fields.size() && k < e.ops.size(); ++k) {
+    const Decl* field = nullptr;
+    for (const auto& f : r->fields)
+      if (f->name.text == e.fields[k].text) field = f.get();
+    if (!field) return unsupported(s, e.range, "the field '" + e.fields[k].text + "'");
+    out += "        r." + identifier(field->name.text) + " = " + emitExprAs(s, *e.ops[k], s.model.typeOf(*field)) + ";\n";
+  }
+  return out + "        return r;\n      }()";
+}
+
+// The 1-based index `k` of a tuple, a constant.
+bool constantIndex(const Expr& e, std::size_t& k) {
+  const Expr* x = stripParens(&e);
+  if (!x || x->kind != ExprKind::IntLit) return false;
+  k = static_cast<std::size_t>(std::strtoull(x->text.c_str(), nullptr, 10));
+  return k >= 1;
+}
+
+std::string indexExpr(DefScope& s, const Expr& e) {
+  const sema::Type* base = s.model.typeOf(*e.ops[0]);
+  if (e.ops.size() != 2 || !base) return unsupported(s, e.range, "this index");
+  if (base->kind == TypeKind::Product) {
+    std::size_t k = 0;
+    if (!constantIndex(*e.ops[1], k) || k > base->args.size())
+      return unsupported(s, e.range, "a tuple index that is not a constant in range");
+    return "std::get<" + std::to_string(k - 1) + ">(" + emitExpr(s, *e.ops[0]) + ")";
+  }
+  if (base->kind == TypeKind::Seq)
+    return "(" + emitExpr(s, *e.ops[0]) + ").at(static_cast<std::int64_t>(" + emitExpr(s, *e.ops[1]) + "))";
+  if (base->kind == TypeKind::Function && base->args.size() == 2)
+    return "(" + emitExpr(s, *e.ops[0]) + ")(" + emitExprAs(s, *e.ops[1], base->args[0]) + ")";
+  return unsupported(s, e.range, "indexing a value of type " + sema::typeToString(base));
+}
+
+std::string fieldExpr(DefScope& s, const Expr& e) {
+  const sema::Type* base = s.model.typeOf(*e.ops[0]);
+  const auto* r = base && base->kind == TypeKind::Record ? as<RecordDecl>(base->decl) : nullptr;
+  if (!r) return unsupported(s, e.range, "this field selection");
+  return "(" + emitExpr(s, *e.ops[0]) + ")." + identifier(e.field.text);
+}
+
+std::string sinceEntryRead(DefScope& s, const Expr& e, const sema::Type* type) {
+  const Decl* st = s.model.target(e.name);
+  auto it = st ? s.def.nodeIndex.find(st) : s.def.nodeIndex.end();
+  if (it == s.def.nodeIndex.end()) return unsupported(s, e.range, "sinceEntry of this state");
+  return numericAs(s, isNumeric(type) ? cppType(s.model, type) : "std::int64_t",
+                   "sinceEntry(" + std::to_string(s.def.nodes[it->second].depth) + ")");
+}
+
 std::string nameRef(DefScope& s, const Expr& e) {
+  if (const Name* b = s.model.binderOf(e.name)) {
+    std::string ref = binderRef(s, b);
+    return ref.empty() ? unsupported(s, e.range, "the name '" + e.name.str() + "' here") : ref;
+  }
   const Decl* d = s.model.target(e.name);
   if (!d) return unsupported(s, e.range, "the name '" + e.name.str() + "'");
+  if (const auto* fn = as<FunctionDecl>(d)) return functionValue(s, *fn, s.model.typeOf(e), e.range);
   if (d->kind == ItemKind::EnumLiteral) return enumLiteral(s, d, e.range);
   if (const auto* v = as<VarDecl>(d); v && v->isConst) return constantValue(s, d, e.range);
   const sema::Type* type = nullptr;
@@ -71,7 +232,7 @@ std::string comparison(DefScope& s, const Expr& e, const char* op) {
   const sema::Type* ta = s.model.typeOf(*e.ops[0]);
   const sema::Type* tb = s.model.typeOf(*e.ops[1]);
   std::string a = emitExpr(s, *e.ops[0]);
-  std::string b = emitExpr(s, *e.ops[1]);
+  std::string b = isStructured(ta) ? emitExprAs(s, *e.ops[1], ta) : emitExpr(s, *e.ops[1]);
   if (isNumeric(ta) && isNumeric(tb)) {
     if (!s.exact) {  // exact: both are std::int64_t already
       const char* t = commonNumericType(ta, tb);
@@ -101,16 +262,86 @@ std::string binary(DefScope& s, const Expr& e) {
     case BinaryOp::Mul: return numericBinary(s, e, "*");
     case BinaryOp::Div: return numericBinary(s, e, "/");
     case BinaryOp::Mod: return numericBinary(s, e, "%");
+    case BinaryOp::Cat:
+    case BinaryOp::Caret: {
+      const sema::Type* t = s.model.typeOf(e);
+      return concat({"robochart::concat(", emitExprAs(s, *e.ops[0], t), ", ", emitExprAs(s, *e.ops[1], t), ")"});
+    }
+    case BinaryOp::In: {
+      const sema::Type* set = s.model.typeOf(*e.ops[1]);
+      if (!set || (set->kind != TypeKind::Set && set->kind != TypeKind::Seq) || set->args.empty())
+        return unsupported(s, e.range, "`in` on this value");
+      return concat({"robochart::contains(", emitExpr(s, *e.ops[1]), ", ", emitExprAs(s, *e.ops[0], set->args[0]), ")"});
+    }
     default: return unsupported(s, e.range, "this operator");
   }
 }
 
+// The toolkit's functions the generated code implements (robochart/data.h).
+std::string toolkitCall(DefScope& s, const FunctionDecl& fn, const Expr& e) {
+  const std::string& name = fn.name.text;
+  const sema::Type* result = s.model.typeOf(e);
+  const std::size_t n = e.ops.size() - 1;
+  auto arg = [&](std::size_t k, const sema::Type* hint) {
+    return hint ? emitExprAs(s, *e.ops[k + 1], hint) : emitExpr(s, *e.ops[k + 1]);
+  };
+  auto argType = [&](std::size_t k) { return s.model.typeOf(*e.ops[k + 1]); };
+  if ((name == "size" || name == "card") && n == 1) {
+    const std::string t = cppOf(s, result);
+    if (!isNumeric(result)) return unsupported(s, e.range, "this call of " + name);
+    return "static_cast<" + t + ">((" + arg(0, nullptr) + ").size())";
+  }
+  if ((name == "head" || name == "last" || name == "tail" || name == "front" || name == "reverse" || name == "elems") && n == 1)
+    return "robochart::" + name + "(" + arg(0, nullptr) + ")";
+  if (name == "concat" && n == 2) return "robochart::concat(" + arg(0, result) + ", " + arg(1, result) + ")";
+  if ((name == "union" || name == "inter" || name == "diff") && n == 2) {
+    const char* f = name == "union" ? "setUnion" : name == "inter" ? "setInter" : "setDiff";
+    return concat({"robochart::", f, "(", arg(0, result), ", ", arg(1, result), ")"});
+  }
+  if ((name == "member" || name == "notin") && n == 2) {
+    const sema::Type* set = argType(1);
+    const sema::Type* elem = set && !set->args.empty() ? set->args[0] : nullptr;
+    return std::string(name == "notin" ? "!" : "") + "robochart::contains(" + arg(1, nullptr) + ", " + arg(0, elem) + ")";
+  }
+  if (name == "subseteq" && n == 2) return "robochart::subsetEq(" + arg(0, nullptr) + ", " + arg(1, argType(0)) + ")";
+  if (name == "override" && n == 2) {
+    const sema::Type* f = argType(0);
+    if (!f || f->kind != TypeKind::Function || f->args.size() != 2)
+      return unsupported(s, e.range, "override of a value that is not a function");
+    return "robochart::override(" + arg(0, nullptr) + ", " + arg(1, nullptr) + ")";
+  }
+  return unsupported(s, e.range, "the toolkit function '" + name + "'");
+}
+
+// A function value applied: f(x), (override(f, g) as A -> B)(x, y).
+std::string applyValue(DefScope& s, const Expr& e) {
+  const sema::Type* f = s.model.typeOf(*e.ops[0]);
+  if (!f || f->kind != TypeKind::Function || f->args.size() != 2 || e.ops.size() < 2)
+    return unsupported(s, e.range, "this call");
+  std::string arg;
+  if (e.ops.size() == 2) {
+    arg = emitExprAs(s, *e.ops[1], f->args[0]);
+  } else {
+    const sema::Type* a = f->args[0];
+    if (!a || a->kind != TypeKind::Product || a->args.size() + 1 != e.ops.size()) return unsupported(s, e.range, "this call's arguments");
+    arg = cppOf(s, a) + "(";
+    for (std::size_t k = 1; k < e.ops.size(); ++k) arg += (k > 1 ? ", " : "") + emitExprAs(s, *e.ops[k], a->args[k - 1]);
+    arg += ")";
+  }
+  return "(" + emitExpr(s, *e.ops[0]) + ")(" + arg + ")";
+}
+
 std::string call(DefScope& s, const Expr& e) {
-  const Decl* d = e.ops.empty() || e.ops[0]->kind != ExprKind::NameRef ? nullptr : s.model.target(e.ops[0]->name);
+  const Expr* callee = e.ops.empty() ? nullptr : stripParens(e.ops[0].get());
+  const Decl* d = !callee || callee->kind != ExprKind::NameRef || s.model.binderOf(callee->name) ? nullptr : s.model.target(callee->name);
   const auto* fn = as<FunctionDecl>(d);
-  if (!fn) return unsupported(s, e.range, "this call");
+  if (!fn) return applyValue(s, e);
+  if (auto file = s.model.fileOf.find(fn); file != s.model.fileOf.end() && s.model.isBuiltin(file->second))
+    return toolkitCall(s, *fn, e);
   if (fn->params.size() + 1 != e.ops.size()) return unsupported(s, e.range, "this call's arguments");
-  if (cppType(s.model, s.model.typeOf(*fn)).empty()) return unsupported(s, e.range, "this function's result type");
+  if (cppType(s.model, s.model.typeOf(*fn), s.exact).empty()) return unsupported(s, e.range, "this function's result type");
+  for (const auto& p : fn->params)
+    if (cppType(s.model, s.model.typeOf(*p), s.exact).empty()) return unsupported(s, e.range, "this function's parameter types");
   s.functions.insert(fn);
   std::string out = "fn::" + identifier(fn->name.text) + "(";
   for (std::size_t i = 0; i < fn->params.size(); ++i) {
@@ -125,6 +356,10 @@ std::string call(DefScope& s, const Expr& e) {
 std::string emitVariable(DefScope& s, const QualifiedName& name, const sema::Type** type) {
   const Decl* d = s.model.target(name);
   if (!d) return unsupported(s, name.range, "the name '" + name.str() + "'");
+  if (s.lambdaDepth > 0) {
+    *type = s.model.typeOf(*d);
+    return unsupported(s, name.range, "a lambda that reads the machine's variables ('" + name.str() + "')");
+  }
   *type = s.model.typeOf(*d);
   if (cppType(s.model, *type, s.exact).empty() || !*type)
     return unsupported(s, name.range, "variables of type " + sema::typeToString(*type));
@@ -149,6 +384,8 @@ std::string emitVariable(DefScope& s, const QualifiedName& name, const sema::Typ
 
 std::string emitExpr(DefScope& s, const Expr& e) {
   const sema::Type* type = s.model.typeOf(e);
+  const sema::Type* hint = s.expected;  // for this expression only, not its operands
+  s.expected = nullptr;
   switch (e.kind) {
     case ExprKind::IntLit:
       if (s.exact) return "INT64_C(" + e.text + ")";
@@ -173,7 +410,23 @@ std::string emitExpr(DefScope& s, const Expr& e) {
       if (!d || d->kind != ItemKind::EnumLiteral) return unsupported(s, e.range, "this enumeration literal");
       return enumLiteral(s, d, e.range);
     }
-    case ExprKind::Paren: return concat({"(", emitExpr(s, *e.ops[0]), ")"});
+    case ExprKind::Paren:
+      s.expected = hint;
+      return concat({"(", emitExpr(s, *e.ops[0]), ")"});
+    case ExprKind::Tuple: return tupleLiteral(s, e, hint);
+    case ExprKind::SeqLit:
+    case ExprKind::SetLit: return collectionLiteral(s, e, hint);
+    case ExprKind::RecordLit: return recordLiteral(s, e);
+    case ExprKind::Index: return indexExpr(s, e);
+    case ExprKind::Field: return fieldExpr(s, e);
+    case ExprKind::Lambda: return lambdaValue(s, e);
+    case ExprKind::Let: return letValue(s, e);
+    case ExprKind::Cast: {
+      const sema::Type* target = e.type ? s.model.typeOf(*e.type) : type;
+      if (isNumeric(target) && isNumeric(s.model.typeOf(*e.ops[0]))) return emitExprAs(s, *e.ops[0], target);
+      s.expected = target;
+      return emitExpr(s, *e.ops[0]);
+    }
     case ExprKind::Unary:
       if (e.uop == UnaryOp::Not) return "(!" + emitExpr(s, *e.ops[0]) + ")";
       if (!isNumeric(type)) return unsupported(s, e.range, "negation of a non-number");
@@ -183,18 +436,14 @@ std::string emitExpr(DefScope& s, const Expr& e) {
     case ExprKind::IfExpr:
       return concat({"(", emitExpr(s, *e.ops[0]), " ? ", emitExprAs(s, *e.ops[1], type), " : ",
                      emitExprAs(s, *e.ops[2], type), ")"});
-    case ExprKind::Since: {
+    case ExprKind::Since:
+    case ExprKind::SinceEntry: {
+      if (s.lambdaDepth > 0) return unsupported(s, e.range, "a clock inside a lambda");
+      if (e.kind == ExprKind::SinceEntry) return sinceEntryRead(s, e, type);
       const Decl* c = s.model.target(e.name);
       auto it = c ? s.def.clockIndex.find(c) : s.def.clockIndex.end();
       if (it == s.def.clockIndex.end()) return unsupported(s, e.range, "this clock");
       return numericAs(s, isNumeric(type) ? cppType(s.model, type) : "std::int64_t", "since(" + std::to_string(it->second) + ")");
-    }
-    case ExprKind::SinceEntry: {
-      const Decl* st = s.model.target(e.name);
-      auto it = st ? s.def.nodeIndex.find(st) : s.def.nodeIndex.end();
-      if (it == s.def.nodeIndex.end()) return unsupported(s, e.range, "sinceEntry of this state");
-      return numericAs(s, isNumeric(type) ? cppType(s.model, type) : "std::int64_t",
-                       "sinceEntry(" + std::to_string(s.def.nodes[it->second].depth) + ")");
     }
     case ExprKind::Call: return call(s, e);
     default: return unsupported(s, e.range, "this kind of expression");
@@ -202,7 +451,9 @@ std::string emitExpr(DefScope& s, const Expr& e) {
 }
 
 std::string emitExprAs(DefScope& s, const Expr& e, const sema::Type* target) {
+  if (isStructured(target)) s.expected = target;
   std::string text = emitExpr(s, e);
+  s.expected = nullptr;
   if (isNumeric(target) && !s.exact) return castTo(cppType(s.model, target), text);
   return text;
 }

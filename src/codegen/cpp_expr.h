@@ -31,6 +31,11 @@ struct DefScope {
   std::set<const ast::FunctionDecl*>& functions;  // uninterpreted functions called
   bool exact;                                     // --types exact: bounded, saturating numbers
   const semantics::ValueDomain& bounds;           // the finite types' ranges (exact mode)
+  // Binders in scope (lambda parameters, let names), innermost last: the C++ name of each.
+  std::vector<std::pair<const ast::Name*, std::string>> binders = {};
+  int lambdaDepth = 0;        // inside a lambda's body: a plain function, no machine state
+  int freshNames = 0;         // for the C++ names of binders
+  const sema::Type* expected = nullptr;  // the type a literal (`{}`, `<>`) is wanted in
 };
 
 // Exact mode: the range of a numeric type ("lo, hi" as C++ literals); empty otherwise.

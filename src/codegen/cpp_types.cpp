@@ -1,6 +1,8 @@
 #include "codegen/cpp_types.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "codegen/cpp_names.h"
 
@@ -8,9 +10,67 @@ namespace rc::codegen {
 
 using sema::TypeKind;
 
+namespace {
+struct DataCapacities {
+  std::size_t seq = 16;
+  const semantics::ValueDomain* bounds = nullptr;
+  bool exact = false;
+};
+DataCapacities& capacities() {
+  static DataCapacities c;
+  return c;
+}
+// Exact mode: the size of the finite carrier of `type` (sets and function tables hold that
+// many); native mode, or a carrier too large: the sequence capacity.
+std::size_t carrierCapacity(const sema::Type* type) {
+  const DataCapacities& c = capacities();
+  if (!c.exact || !c.bounds) return c.seq;
+  const auto* carrier = c.bounds->carrier(type, nullptr, 4096);
+  return carrier && !carrier->empty() ? carrier->size() : c.seq;
+}
+std::size_t seqCapacity() {
+  const DataCapacities& c = capacities();
+  if (!c.exact || !c.bounds) return c.seq;
+  return std::max<std::size_t>(1, 2 * c.bounds->bounds().seqMaxLength);
+}
+}  // namespace
+
+void setDataCapacities(std::size_t seqCapacity, const semantics::ValueDomain* bounds, bool exact) {
+  capacities() = DataCapacities{seqCapacity == 0 ? 1 : seqCapacity, bounds, exact};
+}
+
+std::string recordTypeName(const sema::Model& model, const ast::Decl* recordDecl) { return enumTypeName(model, recordDecl); }
+
 std::string cppType(const sema::Model& model, const sema::Type* type, bool exact) {
   if (!type || type->kind == TypeKind::Unit) return "robochart::Signal";
   if (exact && isNumeric(type)) return "std::int64_t";
+  auto element = [&](std::size_t k) { return k < type->args.size() ? cppType(model, type->args[k], exact) : std::string(); };
+  switch (type->kind) {
+    case TypeKind::Product: {
+      std::string out = "std::tuple<";
+      for (std::size_t k = 0; k < type->args.size(); ++k) {
+        std::string t = element(k);
+        if (t.empty() || t == "robochart::Signal") return {};
+        out += (k ? ", " : "") + t;
+      }
+      return out + ">";
+    }
+    case TypeKind::Record: return type->decl ? recordTypeName(model, type->decl) : std::string();
+    case TypeKind::Seq:
+    case TypeKind::Set: {
+      std::string t = element(0);
+      if (t.empty() || t == "robochart::Signal") return {};
+      const std::size_t n = type->kind == TypeKind::Seq ? seqCapacity() : carrierCapacity(type->args[0]);
+      return std::string(type->kind == TypeKind::Seq ? "robochart::Seq<" : "robochart::Set<") + t + ", " +
+             std::to_string(n) + ">";
+    }
+    case TypeKind::Function: {
+      std::string a = element(0), r = element(1);
+      if (a.empty() || r.empty() || a == "robochart::Signal" || r == "robochart::Signal") return {};
+      return "robochart::Fn<" + a + ", " + r + ", " + std::to_string(carrierCapacity(type->args[0])) + ">";
+    }
+    default: break;
+  }
   switch (type->kind) {
     case TypeKind::Nat: return "std::uint64_t";
     case TypeKind::Int: return "std::int64_t";
@@ -83,6 +143,24 @@ std::string defaultLiteral(const sema::Model& model, const sema::Type* type, boo
   if (!type) return {};
   if (exact && isNumeric(type)) return "INT64_C(0)";
   switch (type->kind) {
+    case TypeKind::Product: {  // component-wise (a boolean component starts true)
+      std::string out = cppType(model, type, exact);
+      if (out.empty()) return {};
+      out += "(";
+      for (std::size_t k = 0; k < type->args.size(); ++k) {
+        std::string d = defaultLiteral(model, type->args[k], exact);
+        if (d.empty()) return {};
+        out += (k ? ", " : "") + d;
+      }
+      return out + ")";
+    }
+    case TypeKind::Record:  // the struct's members start at their defaults
+    case TypeKind::Seq:
+    case TypeKind::Set:
+    case TypeKind::Function: {
+      std::string t = cppType(model, type, exact);
+      return t.empty() ? t : t + "{}";
+    }
     case TypeKind::Real: return "0.0";
     case TypeKind::Nat: return "UINT64_C(0)";
     case TypeKind::Int: return "INT64_C(0)";
@@ -95,6 +173,44 @@ std::string defaultLiteral(const sema::Model& model, const sema::Type* type, boo
     }
     default: return {};
   }
+}
+
+std::string exactFits(const sema::Model& model, const semantics::ValueDomain& bounds, const sema::Type* type,
+                      const std::string& expr) {
+  if (!type) return {};
+  std::int64_t lo = 0, hi = 0;
+  if (isNumeric(type)) {
+    if (!bounds.range(type, lo, hi)) return {};
+    return "robochart::exact::fits(" + expr + ", INT64_C(" + std::to_string(lo) + "), INT64_C(" + std::to_string(hi) + "))";
+  }
+  std::vector<std::string> parts;
+  switch (type->kind) {
+    case TypeKind::Product:
+      for (std::size_t k = 0; k < type->args.size(); ++k) {
+        std::string c = exactFits(model, bounds, type->args[k], "std::get<" + std::to_string(k) + ">(" + expr + ")");
+        if (!c.empty()) parts.push_back(c);
+      }
+      break;
+    case TypeKind::Record:
+      if (const auto* r = ast::as<ast::RecordDecl>(type->decl))
+        for (const auto& f : r->fields) {
+          std::string c = exactFits(model, bounds, model.typeOf(*f), expr + "." + identifier(f->name.text));
+          if (!c.empty()) parts.push_back(c);
+        }
+      break;
+    case TypeKind::Seq:
+    case TypeKind::Set: {
+      if (type->kind == TypeKind::Seq)
+        parts.push_back("(" + expr + ").size() <= " + std::to_string(bounds.bounds().seqMaxLength) + "u");
+      std::string c = type->args.empty() ? std::string() : exactFits(model, bounds, type->args[0], "x");
+      if (!c.empty()) parts.push_back("robochart::allOf(" + expr + ", [&](const auto& x) { return " + c + "; })");
+      break;
+    }
+    default: break;
+  }
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : " && ") + p;
+  return out;
 }
 
 const char* commonNumericType(const sema::Type* a, const sema::Type* b) {

@@ -1,15 +1,34 @@
 // RoboChart types and values as C++ (decisions.md §8). Native mode: real → double,
 // int → std::int64_t, nat → std::uint64_t; exact mode: every number is a std::int64_t inside its
 // type's bounds. Both: boolean → bool, an enumeration → an enum class named like its CSP
-// spelling (`Pkg_Loc`), a given type → the index of its value. Other types are not supported yet.
+// spelling (`Pkg_Loc`), a given type → the index of its value; structured types (robochart/data.h):
+// products → std::tuple, records → a struct named like the record (`Pkg_R`), Seq(T) / Set(T) /
+// A -> B → robochart::Seq / Set / Fn of a fixed capacity (see setDataCapacities).
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "sema/model.h"
+#include "semantics/domain.h"
 #include "semantics/value.h"
 
 namespace rc::codegen {
+
+// The capacities of structured values for the module being generated (no heap at run time):
+// native mode, `seqCapacity` elements for every sequence, set and function override table;
+// exact mode, sequences hold twice the checker's bound (so that `s ^ t` of two values in the
+// type can be formed before the assignment checks it), sets and function tables the size of
+// the element type's finite carrier. Set once per generateModule.
+void setDataCapacities(std::size_t seqCapacity, const semantics::ValueDomain* bounds, bool exact);
+
+// `Pkg_R` for a RecordDecl.
+std::string recordTypeName(const sema::Model& model, const ast::Decl* recordDecl);
+
+// Exact mode: a C++ condition that `expr` (of `type`) lies in the finite type (numbers in their
+// range, sequences not longer than the bound, element-wise); empty when it always does.
+std::string exactFits(const sema::Model& model, const semantics::ValueDomain& bounds, const sema::Type* type,
+                      const std::string& expr);
 
 // Empty when the type has no C++ counterpart yet. An untyped event (null / unit) is
 // `robochart::Signal`.

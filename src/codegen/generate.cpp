@@ -6,6 +6,7 @@
 
 #include "codegen/codegen.h"
 #include "codegen/cpp_names.h"
+#include "codegen/cpp_types.h"
 #include "codegen/module_emit.h"
 #include "codegen/module_plan.h"
 #include "codegen/runtime_files.h"
@@ -91,7 +92,7 @@ std::string machinesHeader(ModulePlan& plan) {
   out += "// The state machines and operations of module " + plan.prefix +
          ": static tables for the runtime and the\n// hooks (guards, actions, communications) as switches.\n#pragma once\n\n";
   out += "#include <algorithm>\n#include <cmath>\n#include <cstdint>\n\n#include \"channels.h\"\n#include \"functions.h\"\n"
-         "#include \"robochart/exact.h\"\n#include \"robochart/machine.h\"\n#include \"robochart/trace.h\"\n#include \"types.h\"\n\n";
+         "#include \"robochart/data.h\"\n#include \"robochart/exact.h\"\n#include \"robochart/machine.h\"\n#include \"robochart/trace.h\"\n#include \"types.h\"\n\n";
   if (plan.exact) out += "// --types exact: every number is a std::int64_t in its finite type, arithmetic saturates.\n\n";
   return out + body;
 }
@@ -123,6 +124,7 @@ bool generateModule(const sema::Model& model, const ast::Decl& module, const Gen
   const bool exact = options.types == TypeMode::Exact;
   ModulePlan plan{model, *structure, exact ? *finiteInst : *concreteInst, diags, structure->elementName,
                   identifier(module.name.text), {}, {}, {}, {}, true, exact, &finiteInst->domain(), {}};
+  setDataCapacities(options.seqCapacity, &finiteInst->domain(), exact);
   planChannels(plan);
   if (!checkNoRecursion(plan)) return false;
 

@@ -3,6 +3,7 @@
 // switches over transition and instruction indices. Bindings of events are resolved here, per
 // instance, so a communication is one direct access to a channel.
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -68,7 +69,9 @@ class DefEmitter {
     const std::string inst = "Inst_" + plan_.instanceIds[instance_];
     out += "// " + std::string(def_.isOperation ? "Operation " : "StateMachine ") + def_.name + " (as run by " +
            plan_.structure.instances[instance_].name + ")\n";
-    out += "class " + cls_ + " final : public robochart::Behaviour {\n public:\n";
+    out += "class " + cls_ + " final : public robochart::Behaviour {\n public:\n";    // The runner reads the tables as constants and the frame's arrays directly.
+    out += "  static constexpr const robochart::DefInfo& kInfo = kInfo_" + cls_ +
+           ";\n  template <class>\n  friend class robochart::MachineRunner;\n";
     out += "  " + cls_ + "(Channels& ch, " + inst + "& self)\n      : robochart::Behaviour(kInfo_" + cls_ +
            ", during_, deadlines_, clocks_, entryClocks_), ch_(ch), self_(self) {}\n";
     for (std::size_t i = 0; i < def_.variables.size(); ++i) {
@@ -88,7 +91,7 @@ class DefEmitter {
       out += "  " + t + " p_" + identifier(def_.params[i]->name.text) + "{};\n";
     }
     out += hooks;
-    out += "\n private:\n" + helpers;
+    out += "\n private:\n" + transitionFunctions() + helpers;
     out += "  [[maybe_unused]] Channels& ch_;\n  [[maybe_unused]] " + inst + "& self_;\n";
     if (uniqueCaller_ >= 0)
       out += " public:\n  // The frame that called this operation (set by its call(); an operation reads its caller's variables).\n  " +
@@ -140,6 +143,15 @@ class DefEmitter {
     return c;
   }
 
+  // For an event bound only to a platform input: nothing waiting and the platform has said no
+  // this cycle, so receive_e would find nothing (a check the compiler inlines into the scan).
+  std::string quickReject(int event, const std::string& indent) {
+    const auto& events = plan_.structure.instances[instance_].events;
+    auto it = events.find(def_.events[event].name);
+    if (it == events.end() || it->second.size() != 1 || it->second[0].kind != Binding::Kind::Visible) return "";
+    return indent + "if (!ch_.in_" + plan_.channels[it->second[0].channel].id + ".pending()) return false;\n";
+  }
+
   // `v = static_cast<T>(value);` for an input variable.
   std::string storeInput(const ast::QualifiedName* var, const std::string& value) {
     if (!var) return "";
@@ -147,6 +159,41 @@ class DefEmitter {
     std::string lhs = emitVariable(scope_, *var, &type);
     std::string cpp = cppType(plan_.model, type, plan_.exact);
     return lhs + " = " + (isNumeric(type) && !plan_.exact ? "static_cast<" + cpp + ">(" + value + ")" : value) + ";";
+  }
+
+  // The place an assignment writes: a variable, a field of it (`r.f`), an element (`s[i]`, `p[1]`).
+  std::string assignTarget(const ast::LValue& target, const sema::Type** type) {
+    std::string lhs = emitVariable(scope_, target.base, type);
+    for (const ast::LValueSelector& sel : target.selectors) {
+      const sema::Type* t = *type;
+      if (sel.isField) {
+        const auto* r = t && t->kind == sema::TypeKind::Record ? ast::as<ast::RecordDecl>(t->decl) : nullptr;
+        const ast::Decl* field = nullptr;
+        if (r)
+          for (const auto& f : r->fields)
+            if (f->name.text == sel.field.text) field = f.get();
+        if (!field) return unsupported(scope_, sel.range, "this field assignment"), std::string();
+        lhs += "." + identifier(field->name.text);
+        *type = plan_.model.typeOf(*field);
+        continue;
+      }
+      if (sel.index.size() != 1 || !t) return unsupported(scope_, sel.range, "this element assignment"), std::string();
+      if (t->kind == sema::TypeKind::Seq && !t->args.empty()) {
+        lhs += ".ref(static_cast<std::int64_t>(" + emitExpr(scope_, *sel.index[0]) + "))";
+        *type = t->args[0];
+        continue;
+      }
+      const ast::Expr* k = sel.index[0].get();
+      while (k && k->kind == ast::ExprKind::Paren) k = k->ops[0].get();
+      std::size_t n = k && k->kind == ast::ExprKind::IntLit ? std::strtoull(k->text.c_str(), nullptr, 10) : 0;
+      if (t->kind == sema::TypeKind::Product && n >= 1 && n <= t->args.size()) {
+        lhs = "std::get<" + str(static_cast<int>(n - 1)) + ">(" + lhs + ")";
+        *type = t->args[n - 1];
+        continue;
+      }
+      return unsupported(scope_, sel.range, "this element assignment"), std::string();
+    }
+    return lhs;
   }
 
   std::string outputValue(int event, const ast::Expr* value) {
@@ -160,8 +207,10 @@ class DefEmitter {
     for (std::size_t i = 0; i < def_.transitions.size(); ++i) {
       const Transition& t = def_.transitions[i];
       const std::string c = "    case " + str(static_cast<int>(i)) + ": ";
-      if (t.condition && !t.conditionElse && !t.conditionReadsInput)
-        guard += c + "return " + emitExpr(scope_, *t.condition) + ";\n";
+      if (t.condition && !t.conditionElse && !t.conditionReadsInput) {
+        guardCode_[static_cast<int>(i)] = emitExpr(scope_, *t.condition);
+        guard += c + "return guard_" + str(static_cast<int>(i)) + "();\n";
+      }
       if (t.deadline) deadline += c + "return static_cast<std::int64_t>(" + emitExpr(scope_, *t.deadline) + ");\n";
       switch (t.trigger) {
         case TriggerKind::None: break;
@@ -179,40 +228,39 @@ class DefEmitter {
                      storeInput(t.inputVar, "value") + "\n        const bool holds = " + emitExpr(scope_, *t.condition) +
                      ";\n        " + var + " = saved;\n        return holds;\n      }";
           }
-          trigger += c + "{\n      " + type + " value{};\n      if (!receive_" + eventId(t.event) + "(value, " + accept +
-                     ")) return false;\n      " + storeInput(t.inputVar, "value") + "\n      return true;\n    }\n";
+          triggerCode_[static_cast<int>(i)] = "{\n" + quickReject(t.event, "    ") + "    " + type + " value{};\n    if (!receive_" + eventId(t.event) + "(value, " +
+                                              accept + ")) return false;\n    " + storeInput(t.inputVar, "value") +
+                                              "\n    return true;\n  }\n";
           break;
         }
         case TriggerKind::Output:
           used_[t.event] |= 2;
-          trigger += c + "return send_" + eventId(t.event) + "(" + outputValue(t.event, t.value) + ");\n";
+          triggerCode_[static_cast<int>(i)] = sendChecked(t.event, t.value);
           break;
         case TriggerKind::Sync:
           unsupported(scope_, t.decl->range, "a trigger with a fixed value (`e.v`)");
           break;
       }
     }
+    for (const auto& [i, code] : triggerCode_) trigger += "    case " + str(i) + ": return trigger_" + str(i) + "();\n";
     for (std::size_t pc = 0; pc < def_.code.size(); ++pc) {
       const Instr& in = def_.code[pc];
       const std::string c = "    case " + str(static_cast<int>(pc)) + ": ";
       switch (in.op) {
         case OpCode::Assign: {
-          if (!in.lhs->selectors.empty()) {
-            unsupported(scope_, in.range, "assignments to fields or elements");
-            break;
-          }
           const sema::Type* type = nullptr;
-          std::string lhs = emitVariable(scope_, in.lhs->base, &type);
-          const std::string range = isNumeric(type) ? exactRange(scope_, type) : std::string();
+          std::string lhs = assignTarget(*in.lhs, &type);
+          if (lhs.empty()) break;
+          const std::string fits = plan_.exact ? exactFits(plan_.model, *plan_.bounds, type, "value") : std::string();
           const std::string seen = visibleWrite(lhs);
-          if (range.empty()) {
-            assign += c + "{\n      " + lhs + " = " + emitExprAs(scope_, *in.expr, type) + ";\n" + seen +
-                      "      return true;\n    }\n";
-          } else {  // exact: a value outside the variable's type blocks the statement
-            assign += c + "{\n      const std::int64_t value = " + emitExpr(scope_, *in.expr) +
-                      ";\n      if (!robochart::exact::fits(value, " + range + ")) return false;\n      " + lhs +
-                      " = value;\n" + seen + "      return true;\n    }\n";
-          }
+          // The value is computed first: a data fault (an index outside a sequence, a sequence
+          // beyond its capacity) stops here, before anything is stored.
+          const std::string cpp = cppType(plan_.model, type, plan_.exact);
+          assign += c + "{\n      const " + cpp + " value = " + emitExprAs(scope_, *in.expr, type) +
+                    ";\n      if (robochart::hasDataFault()) return false;\n";
+          if (!fits.empty())  // exact: a value outside the variable's type blocks the statement
+            assign += "      if (!(" + fits + ")) return false;\n";
+          assign += "      " + lhs + " = value;\n" + seen + "      return true;\n    }\n";
           break;
         }
         case OpCode::JumpIfFalse:
@@ -240,12 +288,12 @@ class DefEmitter {
           break;
         case OpCode::Output:
           used_[in.event] |= 2;
-          communicate += c + "return send_" + eventId(in.event) + "(" + outputValue(in.event, in.expr) + ");\n";
+          communicate += c + sendChecked(in.event, in.expr);
           break;
         case OpCode::Input: {
           used_[in.event] |= 1;
           const std::string type = eventType(in.event);
-          communicate += c + "{\n      " + type + " value{};\n      if (!receive_" + eventId(in.event) + "(value, [](const " +
+          communicate += c + "{\n" + quickReject(in.event, "      ") + "      " + type + " value{};\n      if (!receive_" + eventId(in.event) + "(value, [](const " +
                          type + "&) { return true; })) return false;\n      " + storeInput(in.inputVar, "value") +
                          "\n      return true;\n    }\n";
           break;
@@ -272,7 +320,65 @@ class DefEmitter {
     out += hook("bool communicate(int pc)", "pc", communicate, "return true;");
     out += "  robochart::Behaviour* call(int pc) override;\n";
     out += syncHooks();
+    out += takeTransition();
     return out;
+  }
+
+  // Per transition, its guard and its trigger as small functions: the switch hooks call them, and
+  // so does takeTransition with constant indices (the compiler inlines them there).
+  std::string transitionFunctions() {
+    std::string out;
+    for (const auto& [i, expr] : guardCode_) out += "  bool guard_" + str(i) + "() { return " + expr + "; }\n";
+    for (const auto& [i, code] : triggerCode_) out += "  bool trigger_" + str(i) + "() " + code;
+    return out;
+  }
+
+  // The runner's enabled(t) (machine.h) as an expression: an `else` condition holds when no other
+  // transition from its source is enabled; the others evaluated in the same order.
+  std::string enabledExpr(int t) {
+    const Transition& tr = def_.transitions[t];
+    if (tr.conditionElse) {
+      std::string others;
+      for (int u : def_.nodes[tr.source].outgoing) {
+        if (u == t || def_.transitions[u].conditionElse) continue;
+        others += (others.empty() ? "" : " || ") + enabledExpr(u);
+      }
+      return others.empty() ? "true" : "!(" + others + ")";
+    }
+    return guardCode_.count(t) ? "guard_" + str(t) + "()" : "true";
+  }
+
+  // takeTransition(leaf, enteredDepth): the runner's scan (machine.h, takeTransition) written out
+  // per node — the outgoing transitions of the leaf, then of each ancestor above enteredDepth, in
+  // declaration order; the first that is enabled and whose trigger's communication happens is
+  // returned (its communication done), -1 when none.
+  std::string takeTransition() {
+    std::string cases;
+    for (std::size_t n = 0; n < def_.nodes.size(); ++n) {
+      std::string body;
+      for (int m = static_cast<int>(n); m >= 0; m = def_.nodes[m].parent) {
+        // An ancestor counts when it has been entered (always, in a stable state).
+        const std::string entered = m == static_cast<int>(n) ? "" : str(def_.nodes[m].depth) + " < enteredDepth && ";
+        for (int t : def_.nodes[m].outgoing) {
+          const Transition& tr = def_.transitions[t];
+          std::string take = enabledExpr(t);
+          if (tr.trigger != TriggerKind::None)
+            take = (take == "true" ? "" : take + " && ") + (triggerCode_.count(t) ? "trigger_" + str(t) + "()" : "true");
+          body += "        if (" + entered + take + ") return " + str(t) + ";  // " +
+                  (tr.decl ? tr.decl->name.text : std::string("?")) + "\n";
+        }
+      }
+      if (body.empty()) continue;
+      cases += "      case " + str(static_cast<int>(n)) + ":  // " + def_.nodes[n].path + "\n" + body + "        return -1;\n";
+    }
+    return "  int takeTransition([[maybe_unused]] int leaf, [[maybe_unused]] int enteredDepth) {\n    switch (leaf) {\n" + cases +
+           "      default: break;\n    }\n    return -1;\n  }\n";
+  }
+
+  // `return send_e(v);`, the value computed first: after a data fault nothing is sent.
+  std::string sendChecked(int event, const ast::Expr* value) {
+    return "{\n      const " + eventType(event) + " value = " + outputValue(event, value) +
+           ";\n      if (robochart::hasDataFault()) return false;\n      return send_" + eventId(event) + "(value);\n    }\n";
   }
 
   // deliver() / outputValue() for the communications on synchronous connections.
@@ -320,8 +426,8 @@ class DefEmitter {
     const auto& channels = plan_.structure.setChannels;
     if (slot >= channels.size() || channels[slot] < 0) return "";
     const ChannelPlan& ch = plan_.channels[static_cast<std::size_t>(channels[slot])];
-    return "      {\n        robochart::EventText e(" + stringLiteral(ch.name) + ");\n        robochart::appendValue(e, " +
-           lhs + ");\n        ch_.trace->record(e);\n      }\n";
+    return "      if (ch_.trace->recording()) {\n        robochart::EventText e(" + stringLiteral(ch.name) +
+           ");\n        robochart::appendValue(e, " + lhs + ");\n        ch_.trace->record(e);\n      }\n";
   }
 
   // The smallest duration of `wait([a, b])`, `wait({a, b, c})` or `wait({a to b})`; empty otherwise.
@@ -371,9 +477,9 @@ class DefEmitter {
     auto it = calls.find(call.name);
     if (it == calls.end()) return out;  // not visible: the call is an internal step
     ChannelPlan& ch = plan_.channels[it->second];
-    out += "      robochart::EventText e(" + stringLiteral(ch.name) + ");\n";
-    for (const auto& a : args) out += "      robochart::appendValue(e, " + a + ");\n";
-    out += "      ch_.trace->record(e);\n      ch_.platform->" + ch.operation + "(";
+    out += "      if (ch_.trace->recording()) {\n        robochart::EventText e(" + stringLiteral(ch.name) + ");\n";
+    for (const auto& a : args) out += "        robochart::appendValue(e, " + a + ");\n";
+    out += "        ch_.trace->record(e);\n      }\n      ch_.platform->" + ch.operation + "(";
     for (std::size_t a = 0; a < args.size(); ++a) out += (a ? ", " : "") + args[a];
     out += ");\n";
     return out;
@@ -403,13 +509,15 @@ class DefEmitter {
               ChannelPlan& ch = plan_.channels[b.channel];
               ch.input = true;
               // Empty buffer: the machine is ready, so the platform is asked again (it may have
-              // more than one reading per cycle, e.g. an odometer read on demand).
-              out += "    if (!ch_.in_" + ch.id + ".full()) {\n      " + type + " fresh{};\n      if (ch_.platform->poll_" +
-                     identifier(ch.shortName) + "(fresh)) ch_.in_" + ch.id + ".put(fresh);\n    }\n";
+              // more than one reading per cycle, e.g. an odometer read on demand) unless it has
+              // said no this cycle (robochart/channels.h, PlatformInput).
+              out += "    if (ch_.in_" + ch.id + ".mayAsk()) {\n      " + type + " fresh{};\n      ch_.in_" + ch.id +
+                     ".answer(ch_.platform->poll_" + identifier(ch.shortName) + "(fresh), fresh);\n    }\n";
               out += "    if (ch_.in_" + ch.id + ".full() && accept(" + convert("ch_.in_" + ch.id + ".peek()") +
                      ")) {\n      value = " + convert("ch_.in_" + ch.id + ".take()") +
-                     ";\n      robochart::EventText e(" + stringLiteral(ch.name + ".in") +
-                     ");\n      robochart::appendValue(e, value);\n      ch_.trace->record(e);\n      return true;\n    }\n";
+                     ";\n      if (ch_.trace->recording()) {\n        robochart::EventText e(" + stringLiteral(ch.name + ".in") +
+                     ");\n        robochart::appendValue(e, value);\n        ch_.trace->record(e);\n      }\n"
+                     "      return true;\n    }\n";
               any = true;
               break;
             }
@@ -450,8 +558,8 @@ class DefEmitter {
             case Binding::Kind::Visible: {
               ChannelPlan& ch = plan_.channels[b.channel];
               ch.output = true;
-              out += "    robochart::EventText e(" + stringLiteral(ch.name + ".out") +
-                     ");\n    robochart::appendValue(e, value);\n    ch_.trace->record(e);\n    ch_.platform->emit_" +
+              out += "    if (ch_.trace->recording()) {\n      robochart::EventText e(" + stringLiteral(ch.name + ".out") +
+                     ");\n      robochart::appendValue(e, value);\n      ch_.trace->record(e);\n    }\n    ch_.platform->emit_" +
                      identifier(ch.shortName) + "(value);\n    return true;\n";
               any = true;
               break;
@@ -528,6 +636,8 @@ class DefEmitter {
   DefScope scope_;
   std::string cls_;
   std::map<int, int> used_;  // event → 1 received, 2 sent
+  std::map<int, std::string> guardCode_;    // transition → its guard expression
+  std::map<int, std::string> triggerCode_;  // transition → the body of its trigger function
   int uniqueCaller_ = -1;    // an operation with one calling definition: it
   const std::map<int, std::set<int>>* callers_;  // per definition, the definitions that call it
 };
@@ -561,6 +671,13 @@ void emitInstance(ModulePlan& plan, int instance, std::string& out) {
   out += " {}\n";
   for (std::size_t i = 0; i < defs.size(); ++i)
     out += "  " + defClassName(plan, instance, defs[i]) + " " + (i == 0 ? "machine" : "op" + str(defs[i])) + ";\n";
+  // The runner (robochart/machine.h) calls a frame's hooks through its own final class.
+  out += "\n  template <class Use>\n  decltype(auto) withFrame(robochart::Behaviour& f, Use use) {\n";
+  for (std::size_t i = 0; i < defs.size(); ++i) {
+    const std::string member = i == 0 ? "machine" : "op" + str(defs[i]);
+    out += "    if (&f == &" + member + ") return use(" + member + ");\n";
+  }
+  out += "    return use(f);\n  }\n";
   out += "};\n\n" + calls;
 }
 

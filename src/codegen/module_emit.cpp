@@ -74,12 +74,57 @@ std::vector<const ast::FunctionDecl*> functionsByName(const ModulePlan& plan) {
   return out;
 }
 
+std::vector<const ast::RecordDecl*> records(const sema::Model& model) {
+  std::vector<const ast::RecordDecl*> out;
+  for (const auto& f : model.files) {
+    if (model.isBuiltin(f.get())) continue;
+    for (const auto& item : f->items)
+      if (const auto* r = ast::as<ast::RecordDecl>(item.get())) out.push_back(r);
+  }
+  return out;
+}
+
+// One struct per record (datatype): fields with the semantics' defaults, the order and spelling
+// the semantics uses (field-wise, lexicographic; `(a, b)`, one field alone as its value).
+std::string emitRecords(ModulePlan& plan) {
+  std::string out;
+  for (const ast::RecordDecl* r : records(plan.model)) {
+    const std::string t = recordTypeName(plan.model, r);
+    std::string members, names, refs, failed;
+    for (const auto& f : r->fields) {
+      const sema::Type* ft = plan.model.typeOf(*f);
+      std::string type = cppType(plan.model, ft, plan.exact), init = defaultLiteral(plan.model, ft, plan.exact);
+      if (type.empty() || init.empty() || type == "robochart::Signal") failed = sema::typeToString(ft);
+      const std::string id = identifier(f->name.text);
+      members += "  " + type + " " + id + " = " + init + ";\n";
+      names += std::string(names.empty() ? "" : ", ") + "v." + id;
+      refs += std::string(refs.empty() ? "" : ", ") + "out." + id;
+    }
+    if (r->fields.empty() || !failed.empty()) {
+      // Records the machines never use need no C++ counterpart; one that is used is reported there.
+      out += "// record " + r->name.text + ": not generated (" + (failed.empty() ? "no fields" : "a field of type " + failed) + ")\n\n";
+      continue;
+    }
+    std::string tie;
+    for (const auto& f : r->fields) tie += std::string(tie.empty() ? "" : ", ") + identifier(f->name.text);
+    out += "struct " + t + " {\n" + members;
+    out += "  auto tie() const { return std::tie(" + tie + "); }\n};\n";
+    out += "inline bool operator==(const " + t + "& a, const " + t + "& b) { return a.tie() == b.tie(); }\n";
+    out += "inline bool operator!=(const " + t + "& a, const " + t + "& b) { return !(a == b); }\n";
+    out += "inline bool operator<(const " + t + "& a, const " + t + "& b) { return a.tie() < b.tie(); }\n\n";
+    out += "namespace robochart {\ninline void writeValue(EventText& e, const " + t + "& v) { writeFields(e, " + names + "); }\n";
+    out += "inline bool parseText(TextSpan text, " + t + "& out) { return parseFields(text, " + refs + "); }\n";
+    out += "}  // namespace robochart\n\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string emitTypesHeader(ModulePlan& plan) {
   std::string out = kGeneratedNote;
   out += "// Enumerations of the model, with their names in traces and scripts.\n#pragma once\n\n";
-  out += "#include <cstdint>\n#include <string>\n\n#include \"robochart/script.h\"\n#include \"robochart/trace.h\"\n\n";
+  out += "#include <cstdint>\n#include <string>\n#include <tuple>\n\n#include \"robochart/data.h\"\n#include \"robochart/script.h\"\n#include \"robochart/trace.h\"\n\n";
   for (const ast::EnumDecl* e : enumerations(plan.model)) {
     const std::string t = enumTypeName(plan.model, e);
     out += "enum class " + t + " : std::uint8_t {";
@@ -90,7 +135,7 @@ std::string emitTypesHeader(ModulePlan& plan) {
       out += "    case " + t + "::" + identifier(e->literals[i]->name.text) + ": return " +
              stringLiteral(enumLiteralEventName(e, static_cast<std::int64_t>(i), plan.model)) + ";\n";
     out += "  }\n  return \"?\";\n}\n\n";
-    out += "namespace robochart {\ninline void appendValue(EventText& e, " + t + " v) { e.value(eventName(v)); }\n";
+    out += "namespace robochart {\ninline void writeValue(EventText& e, " + t + " v) { e.append(eventName(v)); }\n";
     out += "// `left`, `Loc::left` or the trace's `Pkg_Loc_left`.\ninline bool parseScriptValue(const std::string& text, " +
            t + "& out) {\n";
     for (std::size_t i = 0; i < e->literals.size(); ++i) {
@@ -99,8 +144,10 @@ std::string emitTypesHeader(ModulePlan& plan) {
              " || text == " + stringLiteral(enumLiteralEventName(e, static_cast<std::int64_t>(i), plan.model)) +
              ") {\n    out = " + t + "::" + identifier(lit) + ";\n    return true;\n  }\n";
     }
-    out += "  return false;\n}\n}  // namespace robochart\n\n";
+    out += "  return false;\n}\ninline bool parseText(TextSpan text, " + t + "& out) { return parseScriptValue(text.str(), out); }\n";
+    out += "}  // namespace robochart\n\n";
   }
+  out += emitRecords(plan);
   return out;
 }
 
@@ -117,7 +164,8 @@ std::string emitPlatformHeader(ModulePlan& plan) {
   std::string out = kGeneratedNote;
   out += "// The robotic platform as the software sees it (the paper's RoboticPlatform, a HardwareComponent):\n"
          "// Sense() and Actuate() once per cycle, one poll per input event (true when it happened this\n"
-         "// cycle), one emit per output event, one method per platform operation.\n#pragma once\n\n"
+         "// cycle; after a false it is not asked again before the next Sense), one emit per output\n"
+         "// event, one method per platform operation.\n#pragma once\n\n"
          "#include <cstdint>\n\n#include \"robochart/trace.h\"\n#include \"types.h\"\n\n";
   out += "class RoboticPlatform {\n public:\n  virtual ~RoboticPlatform() = default;\n";
   out += "  virtual void Sense() {}\n  virtual void Actuate() {}\n";
@@ -155,10 +203,9 @@ std::string emitScriptedPlatform(ModulePlan& plan) {
              "_.pop(value); }\n";
       members += "  robochart::FixedQueue<" + t + ", 64> pending_" + ch.id + "_;\n";
       std::string rangeCheck;
-      std::int64_t lo = 0, hi = 0;
-      if (plan.exact && ch.components.size() == 1 && plan.bounds->range(ch.components[0], lo, hi))
-        rangeCheck = "      if (!robochart::exact::fits(v, INT64_C(" + std::to_string(lo) + "), INT64_C(" + std::to_string(hi) +
-                     "))) return bad(token, \"is outside the event's type\");\n";
+      const std::string fits =
+          plan.exact && ch.components.size() == 1 ? exactFits(plan.model, *plan.bounds, ch.components[0], "v") : std::string();
+      if (!fits.empty()) rangeCheck = "      if (!(" + fits + ")) return bad(token, \"is outside the event's type\");\n";
       polls += "    if (event == " + stringLiteral(ch.shortName) + ") {\n      " + t +
                " v{};\n      if (!robochart::parseScriptValue(value, v)) return bad(token, \"is not an input event of the module\");\n" +
                rangeCheck +
@@ -183,10 +230,10 @@ std::string emitChannelsHeader(ModulePlan& plan) {
          "#include \"robochart/trace.h\"\n\n";
   out += "struct Channels {\n  RoboticPlatform* platform = nullptr;\n  robochart::TraceRecorder* trace = nullptr;\n";
   out += "  // The machine instances, for synchronous connections (the peer completes its side).\n";
-  out += "  robochart::MachineRunner* runner[" + std::to_string(std::max<std::size_t>(1, plan.structure.instances.size())) +
+  out += "  robochart::SyncPeer* runner[" + std::to_string(std::max<std::size_t>(1, plan.structure.instances.size())) +
          "] = {};\n";
   for (ChannelPlan& ch : plan.channels)
-    if (ch.input) out += "  robochart::OnePlaceBuffer<" + componentType(plan, ch) + "> in_" + ch.id + ";  // " + ch.name + "\n";
+    if (ch.input) out += "  robochart::PlatformInput<" + componentType(plan, ch) + "> in_" + ch.id + ";  // " + ch.name + "\n";
   for (std::size_t k = 0; k < plan.structure.shared.size(); ++k) {
     const ast::VarDecl* v = plan.structure.shared[k];
     const sema::Type* t = plan.model.typeOf(*v);
@@ -211,7 +258,7 @@ std::string emitChannelsHeader(ModulePlan& plan) {
 std::string emitModuleHeader(ModulePlan& plan) {
   std::string out = kGeneratedNote;
   out += "// Module " + plan.prefix + ": the platform, the controllers with their machines, and the channels.\n"
-         "#pragma once\n\n#include \"machines.h\"\n#include \"robochart/machine.h\"\n\n";
+         "#pragma once\n\n#include \"machines.h\"\n#include \"robochart/data.h\"\n#include \"robochart/machine.h\"\n\n";
   std::map<std::string, std::vector<int>> controllers;
   std::vector<std::string> order;
   for (std::size_t i = 0; i < plan.structure.instances.size(); ++i) {
@@ -228,8 +275,9 @@ std::string emitModuleHeader(ModulePlan& plan) {
     for (int i : controllers[c]) {
       const std::string id = plan.instanceIds[i];
       inits += std::string(first ? "" : ", ") + id + "(ch), run_" + id + "(" +
-               stringLiteral(plan.structure.instances[i].name) + ", " + id + ".machine, reporter)";
-      members += "  Inst_" + id + " " + id + ";\n  robochart::MachineRunner run_" + id + ";\n";
+               stringLiteral(plan.structure.instances[i].name) + ", " + id + ", reporter)";
+      // The runner knows the classes of the instance's frames: hooks and tables are direct (machine.h).
+      members += "  Inst_" + id + " " + id + ";\n  robochart::MachineRunner<Inst_" + id + "> run_" + id + ";\n";
       first = false;
     }
     out += inits + " {}\n" + members + "};\n\n";
@@ -261,13 +309,17 @@ std::string emitModuleHeader(ModulePlan& plan) {
   out += "  void sense() {\n    ch.platform->Sense();\n";
   for (ChannelPlan& ch : plan.channels)
     if (ch.input)
-      out += "    {\n      " + componentType(plan, ch) + " value{};\n      if (ch.platform->poll_" + identifier(ch.shortName) +
-             "(value)) ch.in_" + ch.id + ".put(value);\n    }\n";
+      out += "    {\n      " + componentType(plan, ch) + " value{};\n      ch.in_" + ch.id + ".newCycle();\n      ch.in_" + ch.id +
+             ".answer(ch.platform->poll_" + identifier(ch.shortName) + "(value), value);\n    }\n";
   out += "  }\n\n";
   out += "  // Execute: every machine moves until none can without new input or time passing (the first\n"
          "  // machine that can move goes first). False after a livelock report or when a machine stopped.\n";
   out += "  bool execute(std::uint64_t maxSteps) {\n    for (std::uint64_t n = 0; n < maxSteps; ++n) {\n";
-  out += forEachRunner("      if ($R.step()) continue;\n");
+  // A data fault (a sequence beyond its capacity, an index outside a sequence) stops the run.
+  const std::string fault = "      if (robochart::hasDataFault()) {\n        reporter_.report(" + stringLiteral(plan.prefix) +
+                            ", robochart::dataFaultReason(), \"\");\n        return false;\n      }\n";
+  out += forEachRunner("      if ($R.step()) {\n" + fault + "        continue;\n      }\n");
+  out += fault;
   out += forEachRunner("      if ($R.failed()) return false;\n");
   out += "      bool allTerminating = true;\n" + forEachRunner("      allTerminating = allTerminating && $R.terminating();\n");
   out += "      if (allTerminating && !terminated_) {\n" + forEachRunner("        $R.finish();\n") +

@@ -30,6 +30,30 @@ class OnePlaceBuffer {
   bool full_ = false;
 };
 
+// The channel of an input event the platform reports: its one-place buffer, and whether the
+// platform has said "not this cycle" since the last Sense. A machine ready for the event asks
+// the platform again while the buffer is empty (it may have more than one reading per cycle, e.g.
+// an odometer read on demand), but not after a no: a poll reports what happened this cycle, so the
+// answer stands until the next Sense. This keeps a scan of a state's transitions from calling
+// the platform for every idle input at every step.
+template <typename T>
+class PlatformInput : public OnePlaceBuffer<T> {
+ public:
+  // Sense: a new cycle, the platform may have something again.
+  void newCycle() { refused_ = false; }
+  bool mayAsk() const { return !refused_ && !this->full(); }
+  // A value is waiting or the platform may still report one this cycle.
+  bool pending() const { return this->full() || !refused_; }
+  // The answer of a poll: the value it gave, or none.
+  void answer(bool given, const T& v) {
+    if (given) this->put(v);
+    else refused_ = true;
+  }
+
+ private:
+  bool refused_ = false;
+};
+
 }  // namespace robochart
 
 namespace robochart {

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 namespace robochart {
 
@@ -88,6 +89,9 @@ class Reporter {
 };
 
 // One frame: a machine or an operation definition, with the hooks the generator implements.
+// The generated classes are `final`, and the runner reaches every frame as its own class (see
+// MachineRunner): the hooks are virtual only for a frame it would not know. A generated class
+// also gives the runner its tables as `kInfo`, its arrays (friend) and `takeTransition`.
 class Behaviour {
  public:
   Behaviour(const DefInfo& info, Thread* during, std::int64_t* deadlines, std::int64_t* clocks,
@@ -132,6 +136,7 @@ class Behaviour {
   std::int64_t sinceEntry(int depth) const { return info_.usesSinceEntry ? entryClocks_[depth] : 0; }
 
  private:
+  template <class>
   friend class MachineRunner;
   void resetClock(int slot) {
     Behaviour* owner = this;
@@ -163,19 +168,45 @@ class Behaviour {
   Thread main_;
 };
 
-// Runs one machine instance: its frame stack, and the moves it makes on its own.
-class MachineRunner {
+// The side of a machine instance a peer on a synchronous connection completes (machine_emit's
+// `ch_.runner[k]`): whatever the peer's machine class is.
+class SyncPeer {
+ public:
+  // Synchronous connection `conn`: a peer gives `value` (offerInput) or wants one (takeOutput).
+  // When this machine is ready for it now, the communication happens on both sides at once (one
+  // hidden step of the semantics) and this machine moves on; otherwise false.
+  virtual bool offerInput(int conn, const void* value) = 0;
+  virtual bool takeOutput(int conn, void* value) = 0;
+  // The value takeOutput would give now, without moving (a receiver's condition on it decides).
+  virtual bool peekOutput(int conn, void* value) = 0;
+
+ protected:
+  ~SyncPeer() = default;
+};
+
+// Runs one machine instance: its frame stack, and the moves it makes on its own. `Instance` is
+// the generated holder of the instance's frames: `machine` (the machine's frame) and
+// `withFrame(f, use)`, which calls use(frame) with the frame as its own generated class.
+//
+// Why a template: the rules below are written once for a frame type F, and F is the frame's
+// generated class: its tables are the constexpr `kInfo` (table fields are constants, no pointer
+// chasing), its hooks direct calls the compiler can inline (the classes are final), and a state's
+// transition scan is written out per state (takeTransition). F = Behaviour (a frame withFrame
+// does not know) reads `info_` and calls through the virtual table. The rules themselves are
+// unchanged: they mirror src/semantics/machine_step.cpp.
+template <class Instance>
+class MachineRunner final : public SyncPeer {
  public:
   static constexpr int kMaxFrames = 17;  // the semantics allows operation calls 16 deep
 
-  MachineRunner(const char* name, Behaviour& machine, Reporter& reporter)
-      : name_(name), machine_(machine), reporter_(reporter) {}
+  MachineRunner(const char* name, Instance& instance, Reporter& reporter)
+      : name_(name), instance_(instance), reporter_(reporter) {}
 
   const char* name() const { return name_; }
 
   void start() {
     size_ = 0;
-    push(machine_, -1);
+    push(instance_.machine, -1);
   }
 
   // Makes the first move possible now (innermost source first, transitions in declaration
@@ -183,58 +214,20 @@ class MachineRunner {
   // machine can do nothing more without new input or time passing.
   bool step() {
     if (failed_) return false;
-    Behaviour& f = top();
-    const DefInfo& d = f.info_;
-    switch (f.mode_) {
-      case Mode::AtPseudo: {
-        if (tryOutgoing(f, f.leaf_)) return true;
-        for (int n = d.nodes[f.leaf_].parent; n != kNone; n = d.nodes[n].parent)
-          if (d.nodes[n].depth < f.enterDepth_ && tryOutgoing(f, n)) return true;
-        break;
-      }
-      case Mode::Stable: {
-        for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent)
-          if (tryOutgoing(f, n)) return true;
-        if (d.hasDuring)
-          for (int k = 0; k < d.maxDepth; ++k)
-            if (duringMove(k)) return true;
-        break;
-      }
-      case Mode::Entering:
-      case Mode::Exiting:
-      case Mode::Action:
-        if (mainMove()) return true;
-        break;
-      case Mode::Terminating:
-      case Mode::Done:
-        break;
-    }
+    if (onTop([&](auto& f) { return stepFrame(f); })) return true;
     // Transitions of the frames below an operation called from a during action interrupt it.
     for (int k = size_ - 1; k >= 1; --k) {
       const bool calledFromDuring = stack_[k]->caller_ >= 0;
       Behaviour& g = *stack_[k - 1];
       if (!calledFromDuring || g.mode_ != Mode::Stable) continue;
-      for (int n = g.leaf_; n != kNone; n = g.info_.nodes[n].parent) {
-        const NodeInfo& node = g.info_.nodes[n];
-        for (int i = 0; i < node.outgoingCount; ++i) {
-          int t = g.info_.outgoing[node.firstOutgoing + i];
-          if (!enabled(g, t) || !g.trigger(t)) continue;
-          size_ = k;  // abandon the operations above g
-          fire(t);
-          return true;
-        }
-      }
+      if (asFrame(g, [&](auto& gf) { return interruptOperations(gf, k); })) return true;
     }
     return false;
   }
 
-  // Synchronous connection `conn`: a peer gives `value` (offerInput) or wants one (takeOutput).
-  // When this machine is ready for it now, the communication happens on both sides at once (one
-  // hidden step of the semantics) and this machine moves on; otherwise false.
-  bool offerInput(int conn, const void* value) { return syncMove(conn, const_cast<void*>(value), true, true); }
-  bool takeOutput(int conn, void* value) { return syncMove(conn, value, false, true); }
-  // The value takeOutput would give now, without moving (a receiver's condition on it decides).
-  bool peekOutput(int conn, void* value) { return syncMove(conn, value, false, false); }
+  bool offerInput(int conn, const void* value) override { return syncMove(conn, const_cast<void*>(value), true, true); }
+  bool takeOutput(int conn, void* value) override { return syncMove(conn, value, false, true); }
+  bool peekOutput(int conn, void* value) override { return syncMove(conn, value, false, false); }
 
   // Is the machine waiting at its top-level final state (ready to terminate)?
   bool terminating() const { return size_ == 1 && top().mode_ == Mode::Terminating; }
@@ -247,17 +240,136 @@ class MachineRunner {
   // stop there (a timelock of the model), which real time cannot do.
   bool canTock() {
     bool ok = true;
-    for (int k = 0; k < size_; ++k) {
-      Behaviour& f = *stack_[k];
-      for (int s = 0; s < f.info_.deadlineSlots; ++s)
+    forEachFrame([&](auto& f) {
+      for (int s = 0; s < def(f).deadlineSlots; ++s)
         if (f.deadlines_[s] == 1) {
           reporter_.report(name_, "missed deadline", where(f));
           f.deadlines_[s] = 0;
           ok = false;
         }
+    });
+    return onTop([&](auto& f) { return canTockAtTop(f, ok); });
+  }
+
+  // One time unit passes: clocks, deadlines and waits advance.
+  void tock() {
+    forEachFrame([&](auto& f) { advanceClocks(f); });
+    if (onTop([&](auto& f) { return advanceWaits(f); })) settle();
+  }
+
+  // For messages and monitoring: the active state path of the machine's own frame.
+  const char* activeState() const {
+    const Behaviour& f = *stack_[0];
+    return f.leaf_ == kNone ? "" : f.info_.nodes[f.leaf_].path;
+  }
+
+ private:
+  // Calls `use` with the frame as its own generated class.
+  template <class Use>
+  decltype(auto) asFrame(Behaviour& f, Use use) {
+    return instance_.withFrame(f, use);
+  }
+  // The top frame; most of the time it is the machine's own (no operation running).
+  template <class Use>
+  decltype(auto) onTop(Use use) {
+    if (size_ == 1) return use(instance_.machine);
+    return asFrame(top(), use);
+  }
+  // Every frame, bottom (the machine) first.
+  template <class Use>
+  void forEachFrame(Use use) {
+    if (size_ == 0) return;
+    use(instance_.machine);  // stack_[0]
+    for (int k = 1; k < size_; ++k) asFrame(*stack_[k], use);
+  }
+
+  // The frame's tables: compile-time constants for a generated class (its `kInfo`).
+  template <class F>
+  static const DefInfo& def(const F& f) {
+    if constexpr (std::is_same_v<F, Behaviour>) return f.info_;
+    else return F::kInfo;
+  }
+
+  // The first transition of stable frame f's leaf, then of its ancestors (declaration order
+  // within a node), that is enabled and whose trigger's communication has happened; it is not
+  // fired yet. A generated class has this scan written out per state (takeTransition).
+  // At a pseudo-state, only the ancestors above `enteredDepth` (already entered) count.
+  template <class F>
+  int takeTransition(F& f, int enteredDepth) {
+    if constexpr (!std::is_same_v<F, Behaviour>) {
+      return f.takeTransition(f.leaf_, enteredDepth);
+    } else {
+      const DefInfo& d = def(f);
+      for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent) {
+        if (n != f.leaf_ && d.nodes[n].depth >= enteredDepth) continue;
+        const NodeInfo& node = d.nodes[n];
+        for (int i = 0; i < node.outgoingCount; ++i) {
+          int t = d.outgoing[node.firstOutgoing + i];
+          if (enabled(f, t) && takesTrigger(f, t)) return t;
+        }
+      }
+      return kNone;
     }
-    Behaviour& f = top();
-    const DefInfo& d = f.info_;
+  }
+  template <class F>
+  int takeStableTransition(F& f) {
+    return takeTransition(f, kAllDepths);
+  }
+  static constexpr int kAllDepths = 1 << 30;
+
+  Behaviour& top() { return *stack_[size_ - 1]; }
+  const Behaviour& top() const { return *stack_[size_ - 1]; }
+
+  const char* where(const Behaviour& f) const {
+    return f.leaf_ == kNone ? f.info_.name : f.info_.nodes[f.leaf_].path;
+  }
+
+  template <class F>
+  bool stepFrame(F& f) {
+    const DefInfo& d = def(f);
+    switch (f.mode_) {
+      case Mode::AtPseudo: {
+        const int t = takeTransition(f, f.enterDepth_);
+        if (t == kNone) return false;
+        fire(f, t);
+        return true;
+      }
+      case Mode::Stable: {
+        const int t = takeStableTransition(f);
+        if (t != kNone) {
+          fire(f, t);
+          return true;
+        }
+        if (d.hasDuring)
+          for (int k = 0; k < d.maxDepth; ++k)
+            if (duringMove(f, k)) return true;
+        return false;
+      }
+      case Mode::Entering:
+      case Mode::Exiting:
+      case Mode::Action:
+        return mainMove(f);
+      case Mode::Terminating:
+      case Mode::Done:
+        return false;
+    }
+    return false;
+  }
+
+  // Frame g (at index k - 1) is stable below an operation its during action called: its
+  // transitions abandon the operations above it.
+  template <class F>
+  bool interruptOperations(F& g, int k) {
+    const int t = takeStableTransition(g);
+    if (t == kNone) return false;
+    size_ = k;  // abandon the operations above g
+    fire(g, t);
+    return true;
+  }
+
+  template <class F>
+  bool canTockAtTop(F& f, bool ok) {
+    const DefInfo& d = def(f);
     switch (f.mode_) {
       case Mode::Done:
         return ok;
@@ -300,47 +412,35 @@ class MachineRunner {
     return ok;
   }
 
-  // One time unit passes: clocks, deadlines and waits advance.
-  void tock() {
-    for (int k = 0; k < size_; ++k) {
-      Behaviour& f = *stack_[k];
-      const DefInfo& d = f.info_;
-      for (int c = 0; c < d.clockCount; ++c) f.clocks_[c] = std::min<std::int64_t>(f.clocks_[c] + 1, d.clockCap);
-      if (d.usesSinceEntry)
-        for (int c = 0; c < d.maxDepth; ++c)
-          f.entryClocks_[c] = std::min<std::int64_t>(f.entryClocks_[c] + 1, std::max<std::int64_t>(d.clockCap, 1));
-      for (int s = 0; s < d.deadlineSlots; ++s)
-        if (f.deadlines_[s] > 1) --f.deadlines_[s];
-    }
-    Behaviour& f = top();
+  template <class F>
+  void advanceClocks(F& f) {
+    const DefInfo& d = def(f);
+    for (int c = 0; c < d.clockCount; ++c) f.clocks_[c] = std::min<std::int64_t>(f.clocks_[c] + 1, d.clockCap);
+    if (d.usesSinceEntry)
+      for (int c = 0; c < d.maxDepth; ++c)
+        f.entryClocks_[c] = std::min<std::int64_t>(f.entryClocks_[c] + 1, std::max<std::int64_t>(d.clockCap, 1));
+    for (int s = 0; s < d.deadlineSlots; ++s)
+      if (f.deadlines_[s] > 1) --f.deadlines_[s];
+  }
+
+  // The waits of the top frame advance; true when its main thread must settle again.
+  template <class F>
+  bool advanceWaits(F& f) {
+    const DefInfo& d = def(f);
     bool resettle = false;
     if (f.main_.pc != kNone && f.main_.wait > 0 && --f.main_.wait == 0) {
       ++f.main_.pc;
       resettle = true;
     }
-    if (f.info_.hasDuring)
-      for (int k = 0; k < f.info_.maxDepth; ++k) {
+    if (d.hasDuring)
+      for (int k = 0; k < d.maxDepth; ++k) {
         Thread& t = f.during_[k];
         if (t.pc != kNone && t.wait > 0 && --t.wait == 0) {
           ++t.pc;
-          normalizeDuring(k);
+          normalizeDuring(f, k);
         }
       }
-    if (resettle) settle();
-  }
-
-  // For messages and monitoring: the active state path of the machine's own frame.
-  const char* activeState() const {
-    const Behaviour& f = *stack_[0];
-    return f.leaf_ == kNone ? "" : f.info_.nodes[f.leaf_].path;
-  }
-
- private:
-  Behaviour& top() { return *stack_[size_ - 1]; }
-  const Behaviour& top() const { return *stack_[size_ - 1]; }
-
-  const char* where(const Behaviour& f) const {
-    return f.leaf_ == kNone ? f.info_.name : f.info_.nodes[f.leaf_].path;
+    return resettle;
   }
 
   void push(Behaviour& f, int caller) {
@@ -366,12 +466,13 @@ class MachineRunner {
     if (d.usesSinceEntry)
       for (int k = 0; k < d.maxDepth; ++k) f.entryClocks_[k] = 0;
     stack_[size_++] = &f;
-    f.resetVariables();
+    asFrame(f, [](auto& b) { b.resetVariables(); });
     settle();
   }
 
-  bool enabled(Behaviour& f, int t) {
-    const DefInfo& d = f.info_;
+  template <class F>
+  bool enabled(F& f, int t) {
+    const DefInfo& d = def(f);
     const TransitionInfo& tr = d.transitions[t];
     if (tr.conditionElse) {
       const NodeInfo& src = d.nodes[tr.source];
@@ -385,20 +486,15 @@ class MachineRunner {
     return !tr.hasCondition || f.guard(t);
   }
 
-  bool tryOutgoing(Behaviour& f, int n) {
-    const NodeInfo& node = f.info_.nodes[n];
-    for (int i = 0; i < node.outgoingCount; ++i) {
-      int t = f.info_.outgoing[node.firstOutgoing + i];
-      if (enabled(f, t) && f.trigger(t)) {
-        fire(t);
-        return true;
-      }
-    }
-    return false;
+  // A transition without a trigger needs no communication (the generated trigger() says true).
+  template <class F>
+  bool takesTrigger(F& f, int t) {
+    return def(f).transitions[t].trigger == Trigger::None || f.trigger(t);
   }
 
-  void becomeStable(Behaviour& f) {
-    const DefInfo& d = f.info_;
+  template <class F>
+  void becomeStable(F& f) {
+    const DefInfo& d = def(f);
     f.mode_ = Mode::Stable;
     f.main_ = Thread{};
     f.transition_ = kNone;
@@ -414,8 +510,9 @@ class MachineRunner {
     f.enterDepth_ = 0;
   }
 
-  void enterTarget(Behaviour& f, int t) {
-    const DefInfo& d = f.info_;
+  template <class F>
+  void enterTarget(F& f, int t) {
+    const DefInfo& d = def(f);
     const TransitionInfo& tr = d.transitions[t];
     f.leaf_ = tr.target;
     f.transition_ = kNone;
@@ -444,8 +541,9 @@ class MachineRunner {
   }
 
   // The code block on the main thread has finished: the next phase.
-  void blockEnd(Behaviour& f) {
-    const DefInfo& d = f.info_;
+  template <class F>
+  void blockEnd(F& f) {
+    const DefInfo& d = def(f);
     f.main_ = Thread{};
     switch (f.mode_) {
       case Mode::Entering: {
@@ -478,9 +576,10 @@ class MachineRunner {
     }
   }
 
-  void fire(int t) {
-    Behaviour& f = top();
-    const DefInfo& d = f.info_;
+  // Takes transition t of frame f, the top frame.
+  template <class F>
+  void fire(F& f, int t) {
+    const DefInfo& d = def(f);
     const TransitionInfo& tr = d.transitions[t];
     for (int i = 0; i < tr.resetCount; ++i) f.resetClock(d.resets[tr.firstReset + i]);
     const int sourceDepth = d.nodes[tr.source].depth;
@@ -498,8 +597,9 @@ class MachineRunner {
 
   // Runs one instruction that needs nobody else; false when it blocks (an assignment of a value
   // outside the variable's type, in exact mode): the model stops there, and so does the machine.
-  bool execSilent(Behaviour& f, Thread& thread) {
-    const InstrInfo& in = f.info_.code[thread.pc];
+  template <class F>
+  bool execSilent(F& f, Thread& thread) {
+    const InstrInfo& in = def(f).code[thread.pc];
     switch (in.op) {
       case Op::Assign:
         if (!f.assign(thread.pc)) {
@@ -535,27 +635,41 @@ class MachineRunner {
 
   // Runs every deterministic internal step of the top frame's main thread.
   void settle() {
-    for (int guard = 0; guard < 100000; ++guard) {
-      Behaviour& f = top();
-      const DefInfo& d = f.info_;
+    int steps = 0;
+    while (steps < kSettleSteps)
+      if (!onTop([&](auto& f) { return settleFrame(f, steps); })) return;
+    reporter_.report(name_, "an action does not finish (more than 100000 internal steps)", where(top()));
+    failed_ = true;
+  }
+
+  static constexpr int kSettleSteps = 100000;
+
+  // settle() while f stays the top frame, one internal step per turn of the loop (at most
+  // kSettleSteps in all); true when another frame is on top now (an operation returned) or the
+  // steps ran out, false when settled.
+  template <class F>
+  bool settleFrame(F& f, int& steps) {
+    const DefInfo& d = def(f);
+    while (steps < kSettleSteps) {
+      ++steps;
       switch (f.mode_) {
         case Mode::Stable:
           if (d.hasDuring)
-            for (int k = 0; k < d.maxDepth; ++k) normalizeDuring(k);
-          return;
+            for (int k = 0; k < d.maxDepth; ++k) normalizeDuring(f, k);
+          return false;
         case Mode::AtPseudo:
         case Mode::Done:
-          return;
+          return false;
         case Mode::Terminating:
           if (size_ > 1) {  // an operation returns to its caller
-            int caller = f.caller_;
+            int caller = static_cast<Behaviour&>(f).caller_;  // (an operation class has its own caller_)
             --size_;
             if (caller < 0) ++top().main_.pc;
             else ++top().during_[caller].pc;
-            continue;
+            return true;
           }
           if (d.isOperation) f.mode_ = Mode::Done;
-          return;
+          return false;
         default:
           break;
       }
@@ -571,32 +685,35 @@ class MachineRunner {
         case Op::Output:
         case Op::Input:
         case Op::CallUndefined:
-          return;
+          return false;
         case Op::Wait: {
-          if (f.main_.wait > 0) return;
+          if (f.main_.wait > 0) return false;
           std::int64_t n = f.amount(f.main_.pc);
           if (n <= 0) {
             ++f.main_.pc;
             continue;
           }
           f.main_.wait = n;
-          return;
+          return false;
         }
         case Op::CallDefined:
           if (Behaviour* op = f.call(f.main_.pc)) push(*op, -1);
-          return;
+          return false;
         default:
-          if (!execSilent(f, f.main_)) return;
+          if (!execSilent(f, f.main_)) return false;
           continue;
       }
     }
-    reporter_.report(name_, "an action does not finish (more than 100000 internal steps)", where(top()));
-    failed_ = true;
+    return true;
   }
 
   bool syncMove(int conn, void* value, bool input, bool commit) {
-    Behaviour& f = top();
-    const DefInfo& d = f.info_;
+    return onTop([&](auto& f) { return syncMoveOf(f, conn, value, input, commit); });
+  }
+
+  template <class F>
+  bool syncMoveOf(F& f, int conn, void* value, bool input, bool commit) {
+    const DefInfo& d = def(f);
     const Op op = input ? Op::Input : Op::Output;
     auto matches = [&](int pc) {
       return pc != kNone && d.code[pc].op == op && d.code[pc].event != kNone && d.eventSync[d.code[pc].event] == conn;
@@ -622,7 +739,7 @@ class MachineRunner {
         if (!kindOk || tr.event == kNone || d.eventSync[tr.event] != conn || !enabled(f, t)) continue;
         exchange(0, t);
         if (!commit) return true;
-        fire(t);
+        fire(f, t);
         return true;
       }
     }
@@ -632,16 +749,16 @@ class MachineRunner {
           exchange(1, f.during_[k].pc);
           if (!commit) return true;
           ++f.during_[k].pc;
-          normalizeDuring(k);
+          normalizeDuring(f, k);
           return true;
         }
     return false;
   }
 
-  bool mainMove() {
-    Behaviour& f = top();
+  template <class F>
+  bool mainMove(F& f) {
     if (f.main_.pc == kNone) return false;
-    Op op = f.info_.code[f.main_.pc].op;
+    Op op = def(f).code[f.main_.pc].op;
     if (op != Op::Output && op != Op::Input && op != Op::CallUndefined) return false;
     if (!f.communicate(f.main_.pc)) return false;
     ++f.main_.pc;
@@ -650,12 +767,13 @@ class MachineRunner {
   }
 
   // A during thread whose next instruction is an End or a started wait needs no move.
-  void normalizeDuring(int k) {
-    Behaviour& f = top();
+  template <class F>
+  void normalizeDuring(F& f, int k) {
+    const DefInfo& d = def(f);
     for (int guard = 0; guard < 1000; ++guard) {
       Thread& t = f.during_[k];
       if (t.pc == kNone) return;
-      const InstrInfo& in = f.info_.code[t.pc];
+      const InstrInfo& in = d.code[t.pc];
       if (in.op == Op::End) {
         t = Thread{};
         return;
@@ -670,18 +788,18 @@ class MachineRunner {
     }
   }
 
-  bool duringMove(int k) {
-    Behaviour& f = top();
+  template <class F>
+  bool duringMove(F& f, int k) {
     Thread& t = f.during_[k];
     if (t.pc == kNone) return false;
-    const InstrInfo& in = f.info_.code[t.pc];
+    const InstrInfo& in = def(f).code[t.pc];
     switch (in.op) {
       case Op::Output:
       case Op::Input:
       case Op::CallUndefined:
         if (!f.communicate(t.pc)) return false;
         ++t.pc;
-        normalizeDuring(k);
+        normalizeDuring(f, k);
         return true;
       case Op::CallDefined:
         if (Behaviour* op = f.call(t.pc)) push(*op, k);
@@ -691,13 +809,13 @@ class MachineRunner {
         return false;
       default:
         if (!execSilent(f, t)) return false;
-        normalizeDuring(k);
+        normalizeDuring(f, k);
         return true;
     }
   }
 
   const char* name_;
-  Behaviour& machine_;
+  Instance& instance_;
   Reporter& reporter_;
   Behaviour* stack_[kMaxFrames] = {};
   int size_ = 0;

@@ -43,6 +43,8 @@ class ScriptReader {
   }
 
  private:
+  // Tokens are separated by spaces outside brackets: `receive.(1, 0)` and `gas.<(0, 1)>` are
+  // one token each, as the trace spells them.
   void addLine(const std::string& line) {
     if (!line.empty() && line[0] == '#') return;
     std::vector<std::string> tokens;
@@ -50,7 +52,11 @@ class ScriptReader {
     while (i < line.size()) {
       while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
       std::size_t j = i;
-      while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+      int depth = 0;
+      for (; j < line.size() && (depth > 0 || (line[j] != ' ' && line[j] != '\t')); ++j) {
+        if (line[j] == '(' || line[j] == '<' || line[j] == '{') ++depth;
+        if (line[j] == ')' || line[j] == '>' || line[j] == '}') --depth;
+      }
       if (j > i) tokens.push_back(line.substr(i, j - i));
       i = j;
     }
@@ -99,5 +105,22 @@ inline bool parseScriptValue(const std::string& text, std::uint64_t& out) {
   return !text.empty() && end && *end == '\0';
 }
 inline bool parseScriptValue(const std::string& text, Signal&) { return text.empty(); }
+
+// A piece of a script token (the components of a tuple, the elements of a sequence).
+struct TextSpan {
+  const char* begin;
+  const char* end;
+  std::string str() const { return std::string(begin, end); }
+};
+inline TextSpan trimmed(TextSpan t) {
+  while (t.begin != t.end && *t.begin == ' ') ++t.begin;
+  while (t.begin != t.end && *(t.end - 1) == ' ') --t.end;
+  return t;
+}
+// Scalars inside structured values (data.h); the generated types.h adds enumerations.
+inline bool parseText(TextSpan t, bool& out) { return parseScriptValue(t.str(), out); }
+inline bool parseText(TextSpan t, double& out) { return parseScriptValue(t.str(), out); }
+inline bool parseText(TextSpan t, std::int64_t& out) { return parseScriptValue(t.str(), out); }
+inline bool parseText(TextSpan t, std::uint64_t& out) { return parseScriptValue(t.str(), out); }
 
 }  // namespace robochart

@@ -15,7 +15,10 @@ namespace robochart {
 // One event name being assembled: the channel, then `.in`/`.out`, then `.value` per component.
 class EventText {
  public:
-  explicit EventText(const char* channel) { append(channel); }
+  explicit EventText(const char* channel) {
+    text_[0] = '\0';
+    append(channel);
+  }
   EventText& append(const char* text) {
     for (; *text && length_ + 1 < sizeof text_; ++text) text_[length_++] = *text;
     text_[length_] = '\0';
@@ -26,19 +29,22 @@ class EventText {
     return append(text);
   }
   EventText& value(bool b) { return value(b ? "true" : "false"); }
-  EventText& value(std::int64_t n) {
+  EventText& value(std::int64_t n) { return append(".").number(n); }
+  EventText& value(std::uint64_t n) { return append(".").number(n); }
+  EventText& value(double d) { return append(".").number(d); }
+  EventText& number(std::int64_t n) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%" PRId64, n);
-    return value(static_cast<const char*>(buf));
+    return append(buf);
   }
-  EventText& value(std::uint64_t n) {
+  EventText& number(std::uint64_t n) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%" PRIu64, n);
-    return value(static_cast<const char*>(buf));
+    return append(buf);
   }
   // As the semantics prints reals: integral values without a fraction, otherwise the shortest
   // spelling that reads back to the same double.
-  EventText& value(double d) {
+  EventText& number(double d) {
     char buf[64];
     if (d == static_cast<double>(static_cast<std::int64_t>(d)) && d > -1e15 && d < 1e15) {
       std::snprintf(buf, sizeof buf, "%" PRId64, static_cast<std::int64_t>(d));
@@ -53,19 +59,27 @@ class EventText {
         }
       }
     }
-    return value(static_cast<const char*>(buf));
+    return append(buf);
   }
   const char* str() const { return text_; }
 
  private:
-  char text_[512] = {};
+  char text_[512];  // not zeroed: append() keeps it terminated
   std::size_t length_ = 0;
 };
 
 // An event without data.
 struct Signal {};
 
-// The `.value` parts of an event name; generated code adds overloads for enumerations.
+// A value's spelling inside an event name (without the leading dot); generated code adds
+// overloads for enumerations and records, data.h for tuples, sequences and sets.
+inline void writeValue(EventText&, Signal) {}
+inline void writeValue(EventText& e, bool v) { e.append(v ? "true" : "false"); }
+inline void writeValue(EventText& e, std::int64_t v) { e.number(v); }
+inline void writeValue(EventText& e, std::uint64_t v) { e.number(v); }
+inline void writeValue(EventText& e, double v) { e.number(v); }
+
+// The `.value` parts of an event name; data.h adds the other types.
 inline void appendValue(EventText&, Signal) {}
 inline void appendValue(EventText& e, bool v) { e.value(v); }
 inline void appendValue(EventText& e, std::int64_t v) { e.value(v); }
@@ -104,6 +118,8 @@ class TraceRecorder {
     std::fputc('\n', file_);
   }
   void record(const EventText& e) { record(e.str()); }
+  // Generated code builds an event's text only when it is recorded.
+  bool recording() const { return file_ != nullptr; }
   std::uint64_t events() const { return events_; }
 
  private:

@@ -268,6 +268,43 @@ std::optional<Value> parseEventValue(std::string_view text, const sema::Type* ty
       }
       return Value::tuple(std::move(elems));
     }
+    case sema::TypeKind::Record: {
+      // As toEventString prints it: `(f1, f2, …)`, a one-field record as its field's value.
+      const auto* r = ast::as<ast::RecordDecl>(type->decl);
+      if (!r || r->fields.empty()) return std::nullopt;
+      std::vector<Value> fields;
+      if (r->fields.size() == 1) {
+        auto v = parseEventValue(text, model.typeOf(*r->fields[0]), model, concreteReals);
+        if (!v) return std::nullopt;
+        fields.push_back(std::move(*v));
+        return Value::record(type->decl, std::move(fields));
+      }
+      if (text.size() < 2 || text.front() != '(' || text.back() != ')') return std::nullopt;
+      const auto parts = splitOutsideBrackets(text.substr(1, text.size() - 2), ',');
+      if (parts.size() != r->fields.size()) return std::nullopt;
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        auto v = parseEventValue(parts[k], model.typeOf(*r->fields[k]), model, concreteReals);
+        if (!v) return std::nullopt;
+        fields.push_back(std::move(*v));
+      }
+      return Value::record(type->decl, std::move(fields));
+    }
+    case sema::TypeKind::Seq:
+    case sema::TypeKind::Set: {
+      // `<a, b>` and `{a, b}`; `<>` and `{}` are empty.
+      const bool seq = type->kind == sema::TypeKind::Seq;
+      if (text.size() < 2 || text.front() != (seq ? '<' : '{') || text.back() != (seq ? '>' : '}')) return std::nullopt;
+      const std::string_view inner = text.substr(1, text.size() - 2);
+      std::vector<Value> elems;
+      if (inner.find_first_not_of(' ') != std::string_view::npos) {
+        for (std::string_view part : splitOutsideBrackets(inner, ',')) {
+          auto v = parseEventValue(part, type->args[0], model, concreteReals);
+          if (!v) return std::nullopt;
+          elems.push_back(std::move(*v));
+        }
+      }
+      return seq ? Value::seq(std::move(elems)) : Value::set(std::move(elems));
+    }
     default:
       return std::nullopt;
   }

@@ -75,8 +75,9 @@ std::string toEventString(const Value& v, const sema::Model& model);
 std::vector<std::string_view> splitOutsideBrackets(std::string_view text, char sep);
 
 // The inverse of toEventString for a value of `type` (bool, nat, int, real, enumerations, given
-// types, and tuples of those): the value a recorded trace spells `text`, or nullopt when `text`
-// is not such a value. `concreteReals`: a `real` reads as a double (else as an integer).
+// types, and tuples, records, sequences and sets of those): the value a recorded trace spells
+// `text`, or nullopt when `text` is not such a value. `concreteReals`: a `real` reads as a
+// double (else as an integer).
 std::optional<Value> parseEventValue(std::string_view text, const sema::Type* type, const sema::Model& model,
                                      bool concreteReals);
 // `Pkg_Enum_Lit` for literal `index` of `enumDecl` (also the CSP name of the literal).

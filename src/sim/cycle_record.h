@@ -20,6 +20,7 @@ struct CycleRecord {
   double angularSpeed = 0.0; // (right - left) / axle, rad/s
   double odometer = 0.0;     // distance travelled since the start, m
   int collisions = 0;        // contacts begun during the cycle
+  int headOnCollisions = 0;  // of those, driving forward into it (Simulation::headOnCollisions)
   std::uint8_t leds = 0;     // LED ring, bit i = LED i lit
   std::string activeState;   // as supplied by the controller, e.g. "Movement::Searching::Exploring"
   std::vector<std::string> events;  // events and markers noted during the cycle, in order

@@ -22,38 +22,53 @@ constexpr int kPositionIterations = 3;
 
 bool isRobotTag(std::uintptr_t tag) { return tag >= kFirstRobotTag; }
 
+// Counts the contacts each robot begins, and classifies them: head-on when the robot was
+// driving forward into what it touched (R3 asks that it turns or reverses instead).
 class ContactCounter final : public b2ContactListener {
  public:
-  std::vector<int> begun;
+  struct RobotContacts {
+    const b2Body* body = nullptr;
+    double commandedForward = 0.0;  // m/s, as last set
+    int begun = 0;
+    int headOn = 0;
+  };
+  std::vector<RobotContacts> robots;
 
   void BeginContact(b2Contact* contact) override {
-    count(contact->GetFixtureA()->GetUserData().pointer);
-    count(contact->GetFixtureB()->GetUserData().pointer);
+    b2WorldManifold manifold;
+    contact->GetWorldManifold(&manifold);  // normal from fixture A towards fixture B
+    const b2Vec2 normal = manifold.normal;
+    count(contact->GetFixtureA()->GetUserData().pointer, normal);
+    count(contact->GetFixtureB()->GetUserData().pointer, -normal);
   }
 
  private:
-  void count(std::uintptr_t tag) {
-    if (isRobotTag(tag)) ++begun[tag - kFirstRobotTag];
+  void count(std::uintptr_t tag, b2Vec2 towardsOther) {
+    if (!isRobotTag(tag)) return;
+    RobotContacts& robot = robots[tag - kFirstRobotTag];
+    ++robot.begun;
+    if (robot.commandedForward <= 0.0 || towardsOther.LengthSquared() <= 0.0f) return;
+    const float heading = robot.body->GetAngle();
+    const double cosine = (towardsOther.x * std::cos(heading) + towardsOther.y * std::sin(heading)) /
+                          towardsOther.Length();
+    if (cosine >= std::cos(PhysicsWorld::kHeadOnHalfAngle)) ++robot.headOn;
   }
 };
 
 class NearestHit final : public b2RayCastCallback {
  public:
-  NearestHit(std::optional<std::uintptr_t> ignored, bool obstaclesOnly)
-      : ignored_(ignored), obstaclesOnly_(obstaclesOnly) {}
+  explicit NearestHit(std::optional<std::uintptr_t> ignored) : ignored_(ignored) {}
   std::optional<float> fraction;
 
   float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float hitFraction) override {
     const std::uintptr_t tag = fixture->GetUserData().pointer;
     if (ignored_ && tag == *ignored_) return -1.0f;          // own body: look through it
-    if (obstaclesOnly_ && tag != kObstacleTag) return -1.0f;  // occlusion tests see obstacles only
     fraction = hitFraction;
     return hitFraction;  // clip the ray so later reports are nearer
   }
 
  private:
   std::optional<std::uintptr_t> ignored_;
-  bool obstaclesOnly_;
 };
 
 }  // namespace
@@ -125,7 +140,7 @@ std::size_t PhysicsWorld::addRobot(const Pose& start, double radius) {
   fixture.userData.pointer = kFirstRobotTag + impl_->robots.size();
   body->CreateFixture(&fixture);
   impl_->robots.push_back(body);
-  impl_->contacts.begun.push_back(0);
+  impl_->contacts.robots.push_back({body, 0.0, 0, 0});
   return impl_->robots.size() - 1;
 }
 
@@ -137,6 +152,7 @@ void PhysicsWorld::setRobotVelocity(std::size_t robot, double forward, double tu
   const float speed = toBox2d(forward);
   body->SetLinearVelocity(b2Vec2(speed * std::cos(heading), speed * std::sin(heading)));
   body->SetAngularVelocity(static_cast<float>(turnRate));
+  impl_->contacts.robots.at(robot).commandedForward = forward;
 }
 
 void PhysicsWorld::step(double seconds) {
@@ -149,16 +165,19 @@ Pose PhysicsWorld::robotPose(std::size_t robot) const {
   return {fromBox2d(position.x), fromBox2d(position.y), static_cast<double>(body->GetAngle())};
 }
 
-int PhysicsWorld::robotContactsBegun(std::size_t robot) const { return impl_->contacts.begun.at(robot); }
+int PhysicsWorld::robotContactsBegun(std::size_t robot) const { return impl_->contacts.robots.at(robot).begun; }
 
-std::optional<double> PhysicsWorld::castRay(Vec2 from, Vec2 to, std::optional<std::size_t> ignoreRobot,
-                                            RayTargets targets) const {
+int PhysicsWorld::robotHeadOnContactsBegun(std::size_t robot) const {
+  return impl_->contacts.robots.at(robot).headOn;
+}
+
+std::optional<double> PhysicsWorld::castRay(Vec2 from, Vec2 to, std::optional<std::size_t> ignoreRobot) const {
   const b2Vec2 start(toBox2d(from.x), toBox2d(from.y));
   const b2Vec2 end(toBox2d(to.x), toBox2d(to.y));
   if ((end - start).LengthSquared() <= 0.0f) return std::nullopt;
   std::optional<std::uintptr_t> ignored;
   if (ignoreRobot) ignored = kFirstRobotTag + *ignoreRobot;
-  NearestHit hit(ignored, targets == RayTargets::obstaclesOnly);
+  NearestHit hit(ignored);
   impl_->world.RayCast(&hit, start, end);
   if (!hit.fraction) return std::nullopt;
   return static_cast<double>(*hit.fraction) * distance(from, to);

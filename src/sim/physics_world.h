@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <numbers>
 #include <optional>
 
 #include "sim/arena.h"
@@ -29,12 +30,15 @@ class PhysicsWorld {
   Pose robotPose(std::size_t robot) const;
   // Contacts the robot has begun with walls, obstacles or other robots since the start.
   int robotContactsBegun(std::size_t robot) const;
+  // Of those, the head-on ones: begun while the robot was commanded forward with the contact
+  // normal (from the robot towards what it touched) within kHeadOnHalfAngle of its heading.
+  // The others are glancing or side contacts, or contacts while reversing or turning on the spot.
+  int robotHeadOnContactsBegun(std::size_t robot) const;
+  static constexpr double kHeadOnHalfAngle = std::numbers::pi / 6.0;  // 30 degrees
 
-  enum class RayTargets { everything, obstaclesOnly };
-  // Distance (m) from `from` to the first hit on the segment to `to`, ignoring the given
-  // robot's own body; nullopt when the segment is clear.
-  std::optional<double> castRay(Vec2 from, Vec2 to, std::optional<std::size_t> ignoreRobot,
-                                RayTargets targets) const;
+  // Distance (m) from `from` to the first hit on the segment to `to` — walls, obstacles and
+  // robots — ignoring the given robot's own body; nullopt when the segment is clear.
+  std::optional<double> castRay(Vec2 from, Vec2 to, std::optional<std::size_t> ignoreRobot) const;
 
  private:
   struct Impl;

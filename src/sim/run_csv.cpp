@@ -23,7 +23,7 @@ std::string csvField(const std::string& text) {
 
 std::string runCsv(const Simulation& simulation) {
   std::string out =
-      "cycle,time,robot,x,y,theta,left_speed,right_speed,linear_speed,angular_speed,odometer,collisions,leds,"
+      "cycle,time,robot,x,y,theta,left_speed,right_speed,linear_speed,angular_speed,odometer,collisions,head_on_collisions,leds,"
       "state,events\n";
   // Rows in cycle order, robots in index order within a cycle. A robot added after the start
   // has fewer records; its rows begin at the cycle it joined.
@@ -36,11 +36,11 @@ std::string runCsv(const Simulation& simulation) {
       const CycleRecord& record = records[c - missing];
       std::string events;
       for (const std::string& event : record.events) events += (events.empty() ? "" : ";") + event;
-      out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{:02x},{},{}\n", record.cycle, fixed(record.time, 3), r,
+      out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{:02x},{},{}\n", record.cycle, fixed(record.time, 3), r,
                          fixed(record.pose.x, 5), fixed(record.pose.y, 5), fixed(record.pose.theta, 5),
                          fixed(record.leftSpeed, 5), fixed(record.rightSpeed, 5), fixed(record.linearSpeed, 5),
-                         fixed(record.angularSpeed, 5), fixed(record.odometer, 5), record.collisions, record.leds,
-                         csvField(record.activeState), csvField(events));
+                         fixed(record.angularSpeed, 5), fixed(record.odometer, 5), record.collisions,
+                         record.headOnCollisions, record.leds, csvField(record.activeState), csvField(events));
     }
   }
   return out;

@@ -17,6 +17,7 @@ struct Simulation::RobotState {
   std::vector<std::string> events;
   std::vector<CycleRecord> records;
   int contactsAtCycleStart = 0;
+  int headOnAtCycleStart = 0;
   int sensedCycle = -1;  // cycle of the cached readings below
   epuck::SensorArray proximity{};
   epuck::SensorArray light{};
@@ -28,6 +29,9 @@ namespace {
 // move randomly placed obstacles (they use the obstacle seed).
 constexpr std::uint64_t kNoiseStream = 0x9E3779B97F4A7C15ull;
 
+// How far short of a light its occlusion ray stops (m).
+constexpr double kLightMountClearance = 0.001;
+
 Vec2 sensorPosition(const Pose& pose, double axis) {
   return {pose.x + epuck::kSensorRingRadius * std::cos(axis), pose.y + epuck::kSensorRingRadius * std::sin(axis)};
 }
@@ -35,7 +39,10 @@ Vec2 sensorPosition(const Pose& pose, double axis) {
 }  // namespace
 
 Simulation::Simulation(Scenario scenario)
-    : scenario_(std::move(scenario)), world_(scenario_.arena), noiseRandom_(scenario_.seed ^ kNoiseStream) {
+    : scenario_(std::move(scenario)),
+      world_(scenario_.arena),
+      noiseRandom_(scenario_.seed ^ kNoiseStream),
+      progress_(ProgressReport::fromEnvironment()) {
   addRobot(scenario_.robotStart);
 }
 
@@ -65,17 +72,27 @@ void Simulation::senseIfStale(RobotState& robot, std::size_t index) {
     const double axis = here.theta + epuck::sensorAngle(i);
     const Vec2 from = sensorPosition(here, axis);
     const Vec2 to{from.x + epuck::kProximityRange * std::cos(axis), from.y + epuck::kProximityRange * std::sin(axis)};
-    const std::optional<double> hit = world_.castRay(from, to, index, PhysicsWorld::RayTargets::everything);
+    const std::optional<double> hit = world_.castRay(from, to, index);
     const double reading = hit ? proximityResponse(*hit) : 0.0;
     robot.proximity[i] = std::clamp(reading + noise(scenario_.noise.proximity), 0.0, 1.0);
   }
 
-  // One occlusion ray per light, from the robot's centre: a light behind an obstacle is dark
-  // to every sensor.
+  // One occlusion ray per light, from the robot's centre: a light behind an obstacle, a wall
+  // or another robot is dark to every sensor. The ray stops just short of the light, so a light
+  // mounted on a wall or an obstacle's face is not hidden by the surface it sits on.
   std::vector<bool> visible;
   visible.reserve(arena().lights.size());
-  for (const LightSource& source : arena().lights)
-    visible.push_back(!world_.castRay(here.position(), source.position, index, PhysicsWorld::RayTargets::obstaclesOnly));
+  for (const LightSource& source : arena().lights) {
+    const Vec2 centre = here.position();
+    const double length = distance(centre, source.position);
+    if (length <= kLightMountClearance) {
+      visible.push_back(true);
+      continue;
+    }
+    const double reach = (length - kLightMountClearance) / length;
+    const Vec2 end{centre.x + (source.position.x - centre.x) * reach, centre.y + (source.position.y - centre.y) * reach};
+    visible.push_back(!world_.castRay(centre, end, index));
+  }
 
   for (std::size_t i = 0; i < epuck::kSensorCount; ++i) {
     const double axis = here.theta + epuck::sensorAngle(i);
@@ -196,6 +213,9 @@ void Simulation::step() {
     const int contacts = world_.robotContactsBegun(r);
     record.collisions = contacts - state.contactsAtCycleStart;
     state.contactsAtCycleStart = contacts;
+    const int headOn = world_.robotHeadOnContactsBegun(r);
+    record.headOnCollisions = headOn - state.headOnAtCycleStart;
+    state.headOnAtCycleStart = headOn;
     record.leds = state.leds;
     record.activeState = state.activeState;  // persists until the caller changes it
     record.events = std::move(state.events);
@@ -203,10 +223,13 @@ void Simulation::step() {
     state.records.push_back(std::move(record));
   }
   ++cycle_;
+  progress_.cycleDone(cycle_, scenario_.durationCycles);
 }
 
 const std::vector<CycleRecord>& Simulation::records(std::size_t robot) const { return robots_.at(robot)->records; }
 
 int Simulation::collisions(std::size_t robot) const { return world_.robotContactsBegun(robot); }
+
+int Simulation::headOnCollisions(std::size_t robot) const { return world_.robotHeadOnContactsBegun(robot); }
 
 }  // namespace rc::sim

@@ -24,6 +24,7 @@
 #include "sim/deterministic_random.h"
 #include "sim/epuck.h"
 #include "sim/physics_world.h"
+#include "sim/progress_report.h"
 #include "sim/scenario.h"
 
 namespace rc::sim {
@@ -75,6 +76,9 @@ class Simulation {
   Pose startPose(std::size_t robot = 0) const;
   const std::vector<CycleRecord>& records(std::size_t robot = 0) const;
   int collisions(std::size_t robot = 0) const;
+  // Of the collisions, those where the robot drove forward into what it touched, within 30
+  // degrees of its heading (PhysicsWorld::robotHeadOnContactsBegun).
+  int headOnCollisions(std::size_t robot = 0) const;
 
  private:
   struct RobotState;
@@ -85,6 +89,7 @@ class Simulation {
   PhysicsWorld world_;
   DeterministicRandom noiseRandom_;
   std::vector<std::unique_ptr<RobotState>> robots_;
+  ProgressReport progress_;  // to `robochart simulate`'s progress bar, when it asks
   int cycle_ = 0;
 };
 

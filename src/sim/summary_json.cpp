@@ -46,6 +46,7 @@ std::string summaryJson(const Simulation& simulation) {
     robot["end"] = poseJson(records.empty() ? simulation.startPose(r) : records.back().pose);
     robot["distance"] = rounded(records.empty() ? 0.0 : records.back().odometer, 4);
     robot["collisions"] = simulation.collisions(r);
+    robot["head_on_collisions"] = simulation.headOnCollisions(r);
 
     // Closest approach to any light, and when.
     double nearest = std::numeric_limits<double>::infinity();

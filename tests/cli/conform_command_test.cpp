@@ -177,4 +177,54 @@ TEST(Conform, UsageErrorsExitTwo) {
   EXPECT_EQ(conform("p::Count", "tock\n", "--types fast").status, 2);
 }
 
+TEST(Conform, TupleValuesWithSpacesAreOneEvent) {
+  // The semantics spells a pair `(1, 2)`: the space inside the brackets does not split the line.
+  const char* model = R"(package q
+interface T { event pair : nat * nat event sum : nat }
+stm Add {
+  uses T
+  var p : nat * nat
+  initial i0
+  state W { }
+  transition t0 { from i0 to W }
+  transition t1 { from W to W trigger pair ? p action sum!(p[1] + p[2]) }
+}
+)";
+  TempProject p(Files{{"m.rct", model}, {"t.trace", "q::Add::pair.in.(1, 2)\nq::Add::sum.out.3\ntock\n"},
+                      {"bad.trace", "q::Add::pair.in.(1, 2)\nq::Add::sum.out.4\n"}},
+                "rc-conform-tuple");
+  const std::string base = "conform " + p.path() + "/m.rct --no-warnings --target q::Add --trace " + p.path();
+  auto ok = runRobochart(base + "/t.trace");
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  auto bad = runRobochart(base + "/bad.trace");
+  EXPECT_EQ(bad.status, 1) << bad.output;
+  EXPECT_NE(bad.output.find("q::Add::sum.out.3"), std::string::npos) << bad.output;
+}
+
+TEST(Conform, SequencesOfRealsReplayWithConcreteValues) {
+  // Seq(real) has no finite carrier in the concrete domain: the value comes from the trace.
+  const char* model = R"(package q
+import sequence_toolkit::*
+interface T { event s : Seq(real) event n : nat }
+stm Len {
+  uses T
+  var v : Seq(real)
+  initial i0
+  state W { }
+  transition t0 { from i0 to W }
+  transition t1 { from W to W trigger s ? v action n!(size(v)) }
+}
+)";
+  TempProject p(Files{{"m.rct", model},
+                      {"t.trace", "q::Len::s.in.<1.5, 2>\nq::Len::n.out.2\nq::Len::s.in.<>\nq::Len::n.out.0\ntock\n"},
+                      {"bad.trace", "q::Len::s.in.<1.5, 2, 3>\nq::Len::n.out.2\n"}},
+                "rc-conform-seq");
+  const std::string base = "conform " + p.path() + "/m.rct --no-warnings --target q::Len --trace " + p.path();
+  auto ok = runRobochart(base + "/t.trace");
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  auto bad = runRobochart(base + "/bad.trace");
+  EXPECT_EQ(bad.status, 1) << bad.output;
+  EXPECT_NE(bad.output.find("bad.trace:2:"), std::string::npos) << bad.output;
+}
+
 }  // namespace

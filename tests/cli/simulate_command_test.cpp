@@ -1,13 +1,16 @@
 // `robochart simulate` end to end on the exploration robot: the generated controller, the
 // platform code of examples/exploration-robot/platform and the embedded simulator in one program;
 // its trace is a trace of the model; the same scenario gives byte-identical files; R1 shows in
-// the records (after `cmd` the robot stands still in that very cycle). One build, reused.
+// the records (after `cmd` the robot stands still in that very cycle), and so does R3 (no head-on
+// collision; at an obstacle it turns or reverses). One build, reused.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/cli_test_support.h"
 
@@ -15,6 +18,20 @@ namespace {
 
 using namespace rc::testing;
 namespace fs = std::filesystem;
+
+// run.csv's rows as cells (no field there is quoted: states and events have no commas).
+std::vector<std::vector<std::string>> csvRows(const std::string& csv) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(csv);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> cells;
+    std::stringstream cell(line);
+    for (std::string c; std::getline(cell, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
 
 std::string fileText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -54,6 +71,33 @@ TEST(Simulate, ExplorationRobotRunsConformsAndIsReproducible) {
   const std::string row = csv.substr(csv.rfind('\n', cmdRow) + 1, csv.find('\n', cmdRow) - csv.rfind('\n', cmdRow) - 1);
   EXPECT_NE(row.find(",0.00000,0.00000,0.00000,0.00000,"), std::string::npos) << "still in the cmd cycle: " << row;
 
+  // R3 in the records: no head-on collision (driving forward into something within 30 degrees
+  // of the heading), and in the cycle of every obstacle event the robot turns or reverses.
+  const auto rows = csvRows(csv);
+  ASSERT_FALSE(rows.empty());
+  const std::vector<std::string> header = rows.front();
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t headOn = column("head_on_collisions"), state = column("state"), marks = column("events"),
+                    linear = column("linear_speed");
+  ASSERT_LT(marks, header.size()) << csv.substr(0, 200);
+  int obstacleEvents = 0;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    ASSERT_EQ(rows[r].size(), header.size()) << "row " << r;
+    EXPECT_EQ(rows[r][headOn], "0") << "a head-on collision in cycle " << rows[r][0];
+    if (rows[r][marks].find("obstacle.") == std::string::npos) continue;
+    ++obstacleEvents;
+    const std::string& reaction = rows[r][state];
+    EXPECT_TRUE(reaction == "TurnLeft" || reaction == "TurnRight" || reaction == "Reverse")
+        << "cycle " << rows[r][0] << " after an obstacle: " << reaction;
+    EXPECT_LE(std::stod(rows[r][linear]), 0.0) << "cycle " << rows[r][0] << " still drives forward";
+  }
+  EXPECT_GE(obstacleEvents, 1) << "the scenario's wall is met";
+  EXPECT_NE(fileText(p.dir / "one" / "summary.json").find("\"head_on_collisions\": 0"), std::string::npos);
+  // Not a terminal: no progress bar in the output.
+  EXPECT_EQ(first.output.find('\r'), std::string::npos) << first.output;
+
   // A second run in another folder: the same bytes.
   auto second = runRobochart(args + p.path() + "/two");
   ASSERT_EQ(second.status, 0) << second.output;
@@ -66,6 +110,9 @@ TEST(Simulate, ExplorationRobotRunsConformsAndIsReproducible) {
   const std::string table = fileText(p.dir / "trials" / "trials.csv");
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 4) << table;
   EXPECT_EQ(table.find(",no\n"), std::string::npos) << "a trace that does not conform:\n" << table;
+  const auto trialRows = csvRows(table);
+  ASSERT_EQ(trialRows.front().at(4), "head_on_collisions") << table;
+  for (std::size_t r = 1; r < trialRows.size(); ++r) EXPECT_EQ(trialRows[r].at(4), "0") << table;
 
   // R2 on the default scenario: at the station the robot flashes and stops, then still accepts
   // cmd (and stops at once, R1).

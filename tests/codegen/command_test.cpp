@@ -34,7 +34,7 @@ TEST(GenerateCommand, UnsupportedConstructIsAModelErrorWithItsPlace) {
   const auto dir = testRoot() / "command-seq";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "m.rct") << "package P\ninterface I { event a : nat }\nrobotic platform R { uses I }\n"
-                                  "stm S {\n  uses I\n  var q : Seq(nat)\n  initial i0\n  state A { }\n"
+                                  "stm S {\n  uses I\n  var q : string\n  initial i0\n  state A { }\n"
                                   "  transition t0 { from i0 to A }\n}\n"
                                   "controller C { uses I  sref s = S  connection C on a to s on a }\n"
                                   "module M { rref r = R  cref c = C  connection r on a to c on a ( _async ) }\n";
@@ -43,6 +43,22 @@ TEST(GenerateCommand, UnsupportedConstructIsAModelErrorWithItsPlace) {
   EXPECT_NE(r.output.find("m.rct:6:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("does not support"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(GenerateCommand, SequenceCapacityIsAnOption) {
+  const auto dir = testRoot() / "command-seq-capacity";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "m.rct") << "package P\ninterface I { event a : nat }\nrobotic platform R { uses I }\n"
+                                  "stm S {\n  uses I\n  var q : Seq(nat)\n  initial i0\n  state A { }\n"
+                                  "  transition t0 { from i0 to A action q = <1, 2> }\n}\n"
+                                  "controller C { uses I  sref s = S  connection C on a to s on a }\n"
+                                  "module M { rref r = R  cref c = C  connection r on a to c on a ( _async ) }\n";
+  Shell r = shell(robochart("generate " + dir.string() + " --module M --seq-capacity 5 -o " + (dir / "out").string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(readText(dir / "out" / "generated" / "machines.h").find("Seq<std::uint64_t, 5>"), std::string::npos);
+  Shell zero = shell(robochart("generate " + dir.string() + " --module M --seq-capacity 0 -o " + (dir / "zero").string()));
+  EXPECT_EQ(zero.status, 2) << zero.output;
+  EXPECT_NE(zero.output.find("--seq-capacity"), std::string::npos) << zero.output;
 }
 
 }  // namespace

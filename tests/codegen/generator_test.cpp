@@ -86,7 +86,7 @@ TEST(Generator, EmbedsTheRuntimeHeaders) {
 
 TEST(Generator, ReportsUnsupportedConstructsWithTheirPlace) {
   std::string text = kSmall;
-  text.replace(text.find("var x : nat"), 11, "var x : nat, q : Seq(nat)");
+  text.replace(text.find("var x : nat"), 11, "var x : nat, q : string");
   auto g = generate(text);
   EXPECT_FALSE(g->ok);
   ASSERT_TRUE(g->diags.hasErrors());

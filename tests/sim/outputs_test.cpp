@@ -77,7 +77,8 @@ TEST(RunOutputs, CsvHasOneRowPerCycleAndTheAnnotations) {
   std::string header;
   std::getline(lines, header);
   EXPECT_EQ(header,
-            "cycle,time,robot,x,y,theta,left_speed,right_speed,linear_speed,angular_speed,odometer,collisions,leds,"
+            "cycle,time,robot,x,y,theta,left_speed,right_speed,linear_speed,angular_speed,odometer,collisions,"
+            "head_on_collisions,leds,"
             "state,events");
   std::size_t rows = 0;
   std::string row;

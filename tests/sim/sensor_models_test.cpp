@@ -118,6 +118,47 @@ TEST(LightSensors, LightBehindAnObstacleReadsZero) {
   for (double reading : simulation.proximity()) EXPECT_EQ(reading, 0.0);
 }
 
+// A light 40 cm east of a robot at (1.3, 0.75) facing +x. Light sensor 0 (axis pi/16) sits at
+// (1.335308, 0.757023): the light is 0.364759 m away, 0.215605 rad off the axis, so it reads
+// exp(-2 * 0.364759) * (1 - 2 * 0.215605 / pi) = 0.482197 * 0.862741 = 0.415963 unless hidden.
+constexpr double kSensorZeroFortyCentimetresEast = 0.415963;
+
+TEST(LightSensors, WallsHideALightBehindThem) {
+  // In a 2 m wide arena the light at x = 1.7 is in the open.
+  Scenario open = emptyScenario();
+  open.arena.width = 2.0;
+  open.robotStart = {1.3, 0.75, 0.0};
+  open.arena.lights.push_back({{1.7, 0.75}, 1.0});
+  EXPECT_NEAR(Simulation(open).light()[0], kSensorZeroFortyCentimetresEast, 1e-6);
+
+  // In the 1.5 m arena the east wall (x = 1.5) stands between: every sensor reads 0.
+  Scenario walled = open;
+  walled.arena.width = 1.5;
+  Simulation simulation(walled);
+  for (double reading : simulation.light()) EXPECT_EQ(reading, 0.0);
+  EXPECT_FALSE(simulation.lightBearing().has_value());
+}
+
+TEST(LightSensors, ALightOnTheWallIsNotHiddenByIt) {
+  Scenario scenario = emptyScenario();
+  scenario.robotStart = {1.1, 0.75, 0.0};
+  scenario.arena.lights.push_back({{1.5, 0.75}, 1.0});  // mounted on the east wall
+  // As above, 40 cm east: the occlusion ray stops 1 mm short of the wall.
+  EXPECT_NEAR(Simulation(scenario).light()[0], kSensorZeroFortyCentimetresEast, 1e-6);
+}
+
+TEST(LightSensors, AnotherRobotHidesTheLightButNotItself) {
+  Scenario scenario = emptyScenario();
+  scenario.arena.lights.push_back({alongSensorZero(0.3), 1.0});
+  Simulation simulation(scenario);
+  // A second robot half-way, facing +x, its centre 15 cm from the light along sensor 0's axis.
+  const Vec2 middle = alongSensorZero(0.15);
+  simulation.addRobot({middle.x, middle.y, 0.0});
+  for (double reading : simulation.light(0)) EXPECT_EQ(reading, 0.0);
+  // Its own sensor 0 lies on the same line, 3.6 cm nearer: exp(-2 * 0.114) = 0.796124.
+  EXPECT_NEAR(simulation.light(1)[0], 0.796124, 1e-6);
+}
+
 TEST(LightSensors, BearingPointsAtTheLight) {
   Scenario scenario = emptyScenario();
   scenario.arena.lights.push_back({{0.75, 1.25}, 1.0});  // straight to the robot's left

@@ -5,10 +5,12 @@
 //
 // `simulate` runs the program with ROBOCHART_SCENARIO (the scenario file) and ROBOCHART_OUT (the
 // folder for run.csv, trajectory.svg, timeline.svg, summary.json) in the environment.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "platform.h"
@@ -23,6 +25,10 @@ constexpr double kCruise = 0.10;            // m/s, MoveForward
 constexpr double kReverse = 0.08;           // m/s, Reverse
 constexpr double kSpin = 0.05;              // m/s per wheel, TurnLeft/TurnRight on the spot
 constexpr double kObstacleReading = 0.15;   // proximity reading (1 - d/5 cm)^2: closer than ~3 cm
+// The model reverses blind (GettingOut has no obstacle trigger) for outPeriod cycles, 8 cm at
+// kReverse; the platform protects the robot's back: with something this close behind (the rear
+// sensors 3 and 4, ~3 cm) Reverse holds the robot still instead of backing into it.
+constexpr double kRearObstacleReading = 0.15;
 constexpr double kFoundLightSum = 1.15;     // summed light readings at the station (~20 cm)
 constexpr double kSteerGain = 0.06;         // m/s of wheel-speed difference per radian of bearing
 
@@ -76,7 +82,9 @@ class SimulatedEpuck final : public RoboticPlatform {
     switch (motion_) {
       case Motion::Still: break;
       case Motion::Forward: left = right = kCruise; break;
-      case Motion::Backward: left = right = -kReverse; break;
+      case Motion::Backward:
+        if (!rearBlocked()) left = right = -kReverse;
+        break;
       case Motion::SpinLeft: left = -kSpin, right = kSpin; break;
       case Motion::SpinRight: left = kSpin, right = -kSpin; break;
       case Motion::TowardsLight: {  // phototaxis: steer by the light's bearing, as long as it is seen
@@ -87,6 +95,9 @@ class SimulatedEpuck final : public RoboticPlatform {
       }
     }
     sim_->setWheelSpeeds(left, right);
+    const bool heldBack = motion_ == Motion::Backward && rearBlocked();
+    if (heldBack && !wasHeldBack_) sim_->markEvent("rear.blocked");
+    wasHeldBack_ = heldBack;
     sim_->setActiveState(motionName(motion_));
     sim_->step();
   }
@@ -140,6 +151,9 @@ class SimulatedEpuck final : public RoboticPlatform {
   void TurnRight() override { motion_ = Motion::SpinRight; }
 
  private:
+  // Sensors 3 and 4 look back, at 146 and 191 degrees from the heading (sim/epuck.h).
+  bool rearBlocked() const { return std::max(proximity_[3], proximity_[4]) >= kRearObstacleReading; }
+
   std::unique_ptr<rc::sim::Simulation> sim_;
   std::string out_;
   rc::sim::epuck::SensorArray proximity_{};
@@ -148,6 +162,7 @@ class SimulatedEpuck final : public RoboticPlatform {
   bool commandPending_ = false;
   bool wasFound_ = false;
   bool sawObstacle_ = false;
+  bool wasHeldBack_ = false;
   Motion motion_ = Motion::Still;
 };
 

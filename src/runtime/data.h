@@ -1,0 +1,395 @@
+// Structured values of generated code (decisions.md §8): sequences, sets and function values
+// in fixed arrays (no heap once the program runs), tuples as std::tuple, and their spellings in
+// traces and scripts exactly as the semantics prints them (semantics::toEventString): `(1, 2)`
+// for tuples and records of several fields, `<1, 2>` for sequences, `{0, 1}` for sets (sorted,
+// without duplicates, in the semantics' lexicographic order).
+//
+// A value that cannot be represented (a sequence longer than its capacity) or an expression the
+// model cannot evaluate (an index outside a sequence, a function applied outside its domain) is
+// a data fault: the first one is kept here, and the generated Module stops the run with a report
+// (exit status 3) before the value is used for a visible event.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include "script.h"
+#include "trace.h"
+
+namespace robochart {
+
+// ---- data faults -----------------------------------------------------------------------------
+
+inline const char*& dataFaultSlot() {
+  static const char* why = nullptr;
+  return why;
+}
+inline void dataFault(const char* why) {
+  if (!dataFaultSlot()) dataFaultSlot() = why;
+}
+inline bool hasDataFault() { return dataFaultSlot() != nullptr; }
+inline const char* dataFaultReason() { return dataFaultSlot() ? dataFaultSlot() : ""; }
+
+// ---- sequences ---------------------------------------------------------------------------------
+
+template <typename T, std::size_t N>
+class Seq {
+ public:
+  using value_type = T;
+  static constexpr std::size_t capacity = N;
+  Seq() = default;
+  Seq(std::initializer_list<T> items) {
+    for (const T& x : items) push(x);
+  }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const T* begin() const { return items_; }
+  const T* end() const { return items_ + size_; }
+  void push(const T& x) {
+    if (size_ == N) {
+      dataFault("a sequence is longer than its capacity (generate --seq-capacity)");
+      return;
+    }
+    items_[size_++] = x;
+  }
+  void add(const T& x) { push(x); }
+  // 1-based, as in RoboChart; outside the sequence the model blocks.
+  const T& at(std::int64_t i) const {
+    if (i < 1 || static_cast<std::size_t>(i) > size_) {
+      dataFault("blocked: an index outside the sequence (the model stops here)");
+      return fallback();
+    }
+    return items_[i - 1];
+  }
+  T& ref(std::int64_t i) {
+    if (i < 1 || static_cast<std::size_t>(i) > size_) {
+      dataFault("blocked: an index outside the sequence (the model stops here)");
+      static T scratch{};
+      return scratch;
+    }
+    return items_[i - 1];
+  }
+  friend bool operator==(const Seq& a, const Seq& b) {
+    return a.size_ == b.size_ && std::equal(a.begin(), a.end(), b.begin());
+  }
+  friend bool operator!=(const Seq& a, const Seq& b) { return !(a == b); }
+  friend bool operator<(const Seq& a, const Seq& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
+  }
+
+ private:
+  static const T& fallback() {
+    static const T none{};
+    return none;
+  }
+  T items_[N > 0 ? N : 1] = {};
+  std::size_t size_ = 0;
+};
+
+template <typename T, std::size_t N>
+Seq<T, N> concat(const Seq<T, N>& a, const Seq<T, N>& b) {
+  Seq<T, N> out = a;
+  for (const T& x : b) out.push(x);
+  return out;
+}
+template <typename T, std::size_t N>
+const T& head(const Seq<T, N>& s) { return s.at(1); }
+template <typename T, std::size_t N>
+const T& last(const Seq<T, N>& s) { return s.at(static_cast<std::int64_t>(s.size())); }
+template <typename T, std::size_t N>
+Seq<T, N> tail(const Seq<T, N>& s) {
+  if (s.empty()) dataFault("blocked: tail of the empty sequence (the model stops here)");
+  Seq<T, N> out;
+  for (std::size_t k = 1; k < s.size(); ++k) out.push(*(s.begin() + k));
+  return out;
+}
+template <typename T, std::size_t N>
+Seq<T, N> front(const Seq<T, N>& s) {
+  if (s.empty()) dataFault("blocked: front of the empty sequence (the model stops here)");
+  Seq<T, N> out;
+  for (std::size_t k = 0; k + 1 < s.size(); ++k) out.push(*(s.begin() + k));
+  return out;
+}
+template <typename T, std::size_t N>
+Seq<T, N> reverse(const Seq<T, N>& s) {
+  Seq<T, N> out;
+  for (std::size_t k = s.size(); k-- > 0;) out.push(*(s.begin() + k));
+  return out;
+}
+template <typename T, std::size_t N>
+bool contains(const Seq<T, N>& s, const T& x) { return std::find(s.begin(), s.end(), x) != s.end(); }
+
+// ---- sets ----------------------------------------------------------------------------------------
+
+// Sorted and without duplicates, as the semantics keeps them.
+template <typename T, std::size_t N>
+class Set {
+ public:
+  using value_type = T;
+  Set() = default;
+  Set(std::initializer_list<T> items) {
+    for (const T& x : items) insert(x);
+  }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const T* begin() const { return items_; }
+  const T* end() const { return items_ + size_; }
+  bool member(const T& x) const { return std::binary_search(begin(), end(), x); }
+  void insert(const T& x) {
+    T* at = std::lower_bound(items_, items_ + size_, x);
+    if (at != items_ + size_ && *at == x) return;
+    if (size_ == N) {
+      dataFault("a set is larger than its capacity (generate --seq-capacity)");
+      return;
+    }
+    for (T* p = items_ + size_; p != at; --p) *p = *(p - 1);
+    *at = x;
+    ++size_;
+  }
+  void add(const T& x) { insert(x); }
+  friend bool operator==(const Set& a, const Set& b) {
+    return a.size_ == b.size_ && std::equal(a.begin(), a.end(), b.begin());
+  }
+  friend bool operator!=(const Set& a, const Set& b) { return !(a == b); }
+  friend bool operator<(const Set& a, const Set& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
+  }
+
+ private:
+  T items_[N > 0 ? N : 1] = {};
+  std::size_t size_ = 0;
+};
+
+template <typename T, std::size_t N>
+Set<T, N> setUnion(const Set<T, N>& a, const Set<T, N>& b) {
+  Set<T, N> out = a;
+  for (const T& x : b) out.insert(x);
+  return out;
+}
+template <typename T, std::size_t N>
+Set<T, N> setInter(const Set<T, N>& a, const Set<T, N>& b) {
+  Set<T, N> out;
+  for (const T& x : a)
+    if (b.member(x)) out.insert(x);
+  return out;
+}
+template <typename T, std::size_t N>
+Set<T, N> setDiff(const Set<T, N>& a, const Set<T, N>& b) {
+  Set<T, N> out;
+  for (const T& x : a)
+    if (!b.member(x)) out.insert(x);
+  return out;
+}
+template <typename T, std::size_t N>
+bool subsetEq(const Set<T, N>& a, const Set<T, N>& b) {
+  for (const T& x : a)
+    if (!b.member(x)) return false;
+  return true;
+}
+template <typename T, std::size_t N>
+bool contains(const Set<T, N>& s, const T& x) { return s.member(x); }
+template <typename T, std::size_t N>
+Set<T, N> elems(const Seq<T, N>& s) {
+  Set<T, N> out;
+  for (const T& x : s) out.insert(x);
+  return out;
+}
+
+// ---- function values -------------------------------------------------------------------------
+
+// A function value `A -> R`: a base (a lambda of the model or one of its functions, as a plain
+// function pointer: no captured state) and up to K overriding pairs (`override(f, {(| a, r |)})`).
+template <typename A, typename R, std::size_t K>
+class Fn {
+ public:
+  using Base = bool (*)(const A&, R&);
+  Fn() = default;
+  explicit Fn(Base base) : base_(base) {}
+  bool lookup(const A& a, R& out) const {
+    for (std::size_t k = size_; k-- > 0;)
+      if (keys_[k] == a) {
+        out = values_[k];
+        return true;
+      }
+    return base_ && base_(a, out);
+  }
+  R operator()(const A& a) const {
+    R out{};
+    if (!lookup(a, out)) dataFault("blocked: a function applied outside its domain (the model stops here)");
+    return out;
+  }
+  void set(const A& a, const R& r) {
+    for (std::size_t k = 0; k < size_; ++k)
+      if (keys_[k] == a) {
+        values_[k] = r;
+        return;
+      }
+    if (size_ == K) {
+      dataFault("a function value has more overrides than its capacity (generate --seq-capacity)");
+      return;
+    }
+    keys_[size_] = a;
+    values_[size_++] = r;
+  }
+
+ private:
+  Base base_ = nullptr;
+  A keys_[K > 0 ? K : 1] = {};
+  R values_[K > 0 ? K : 1] = {};
+  std::size_t size_ = 0;
+};
+
+// override(f, g) with g a set of pairs: g's pairs win.
+template <typename A, typename R, std::size_t K, std::size_t N>
+Fn<A, R, K> override(const Fn<A, R, K>& f, const Set<std::tuple<A, R>, N>& pairs) {
+  Fn<A, R, K> out = f;
+  for (const auto& p : pairs) out.set(std::get<0>(p), std::get<1>(p));
+  return out;
+}
+
+// ---- spellings in traces -------------------------------------------------------------------------
+
+template <typename T, std::size_t N>
+void writeValue(EventText& e, const Seq<T, N>& s);
+template <typename T, std::size_t N>
+void writeValue(EventText& e, const Set<T, N>& s);
+template <typename... T>
+void writeValue(EventText& e, const std::tuple<T...>& t);
+
+template <typename It>
+void writeJoined(EventText& e, It from, It to) {
+  for (It it = from; it != to; ++it) {
+    if (it != from) e.append(", ");
+    writeValue(e, *it);
+  }
+}
+template <typename T, std::size_t N>
+void writeValue(EventText& e, const Seq<T, N>& s) {
+  e.append("<");
+  writeJoined(e, s.begin(), s.end());
+  e.append(">");
+}
+template <typename T, std::size_t N>
+void writeValue(EventText& e, const Set<T, N>& s) {
+  e.append("{");
+  writeJoined(e, s.begin(), s.end());
+  e.append("}");
+}
+// `(a, b)`; a record of one field is spelled as that field's value.
+template <typename First, typename... Rest>
+void writeFields(EventText& e, const First& first, const Rest&... rest) {
+  if (sizeof...(Rest) == 0) {
+    writeValue(e, first);
+    return;
+  }
+  e.append("(");
+  writeValue(e, first);
+  ((e.append(", "), writeValue(e, rest)), ...);
+  e.append(")");
+}
+template <typename... T>
+void writeValue(EventText& e, const std::tuple<T...>& t) {
+  std::apply([&e](const auto&... x) { writeFields(e, x...); }, t);
+}
+template <typename T>
+void appendValue(EventText& e, const T& v) {
+  e.append(".");
+  writeValue(e, v);
+}
+
+// ---- spellings in scripts --------------------------------------------------------------------
+
+// The parts of `text` separated by `sep` outside brackets, spaces around them dropped; false
+// when there are more than `max`.
+inline bool splitParts(TextSpan text, TextSpan* parts, std::size_t max, std::size_t& count) {
+  count = 0;
+  int depth = 0;
+  const char* start = text.begin;
+  for (const char* p = text.begin;; ++p) {
+    if (p == text.end || (*p == ',' && depth == 0)) {
+      if (count == max) return false;
+      parts[count++] = trimmed(TextSpan{start, p});
+      if (p == text.end) break;
+      start = p + 1;
+      continue;
+    }
+    if (*p == '(' || *p == '<' || *p == '{') ++depth;
+    if (*p == ')' || *p == '>' || *p == '}') --depth;
+  }
+  return true;
+}
+// The inside of `open … close`, or false.
+inline bool inside(TextSpan text, char open, char close, TextSpan& out) {
+  text = trimmed(text);
+  if (text.end - text.begin < 2 || *text.begin != open || *(text.end - 1) != close) return false;
+  out = trimmed(TextSpan{text.begin + 1, text.end - 1});
+  return true;
+}
+
+template <typename T, std::size_t N>
+bool parseText(TextSpan text, Seq<T, N>& out);
+template <typename T, std::size_t N>
+bool parseText(TextSpan text, Set<T, N>& out);
+template <typename... T>
+bool parseText(TextSpan text, std::tuple<T...>& out);
+
+template <typename C, std::size_t N>
+bool parseElements(TextSpan text, char open, char close, C& out) {
+  TextSpan body;
+  if (!inside(text, open, close, body)) return false;
+  out = C{};
+  if (body.begin == body.end) return true;
+  TextSpan parts[N + 1];
+  std::size_t count = 0;
+  if (!splitParts(body, parts, N, count)) return false;
+  for (std::size_t k = 0; k < count; ++k) {
+    typename C::value_type x{};
+    if (!parseText(parts[k], x)) return false;
+    out.add(x);
+  }
+  return true;
+}
+template <typename T, std::size_t N>
+bool parseText(TextSpan text, Seq<T, N>& out) { return parseElements<Seq<T, N>, N>(text, '<', '>', out); }
+template <typename T, std::size_t N>
+bool parseText(TextSpan text, Set<T, N>& out) { return parseElements<Set<T, N>, N>(text, '{', '}', out); }
+
+// `(a, b)` into the fields; a single field is its value alone.
+template <typename... T>
+bool parseFields(TextSpan text, T&... fields) {
+  constexpr std::size_t n = sizeof...(T);
+  TextSpan parts[n + 1];
+  std::size_t count = 0;
+  if (n == 1) {
+    parts[0] = trimmed(text);
+  } else {
+    TextSpan body;
+    if (!inside(text, '(', ')', body) || !splitParts(body, parts, n, count) || count != n) return false;
+  }
+  std::size_t k = 0;
+  return (parseText(parts[k++], fields) && ...);
+}
+template <typename... T>
+bool parseText(TextSpan text, std::tuple<T...>& out) {
+  return std::apply([&text](auto&... x) { return parseFields(text, x...); }, out);
+}
+template <typename T>
+bool parseScriptValue(const std::string& text, T& out) {
+  return parseText(TextSpan{text.data(), text.data() + text.size()}, out);
+}
+
+// ---- helpers for exact-mode range checks -------------------------------------------------------
+
+template <typename C, typename P>
+bool allOf(const C& c, P p) {
+  for (const auto& x : c)
+    if (!p(x)) return false;
+  return true;
+}
+
+}  // namespace robochart
