@@ -6,7 +6,7 @@
 // finite instantiation (what `robochart conform --types exact` decides). A trace that does not
 // replay is a bug in the generator, the runtime or the semantics.
 //
-// Default run: 200 scripts of 12 cycles per module. The long suite (ctest label `long`,
+// Default run: 200 scripts of 12 cycles per module (40 under the sanitizers). The long suite (ctest label `long`,
 // `make test-long`, or RC_CODEGEN_LONG=1) runs 2000 scripts of 30 cycles per module.
 #include <fcntl.h>
 #include <signal.h>
@@ -351,7 +351,13 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
 
 TEST(CodegenCorpus, EveryGeneratedModuleGivesTracesOfItsSemantics) {
   if (!fs::exists(RC_CORPUS_DIR)) std::printf("no corpus at %s: only examples/ are run\n", RC_CORPUS_DIR);
+  // Under the sanitizers (make test-sanitize) the replay runs several times slower; that build
+  // checks the test's and the semantics' memory use, the plain build the 200 scripts.
+#if defined(__SANITIZE_ADDRESS__)
+  checkCorpus("default", 40, 12);
+#else
   checkCorpus("default", 200, 12);
+#endif
 }
 
 TEST(CodegenCorpusLong, ManyLongerScripts) {
