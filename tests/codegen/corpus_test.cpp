@@ -6,8 +6,9 @@
 // finite instantiation (what `robochart conform --types exact` decides). A trace that does not
 // replay is a bug in the generator, the runtime or the semantics.
 //
-// Default run: 200 scripts of 12 cycles per module (40 under the sanitizers). The long suite (ctest label `long`,
-// `make test-long`, or RC_CODEGEN_LONG=1) runs 2000 scripts of 30 cycles per module.
+// Default run: 200 scripts of 12 cycles per module (40 under the sanitizers). The long suite
+// (ctest label `long`, `make test-long`, or RC_CODEGEN_LONG=1) runs 2000 scripts of 30 cycles
+// per module.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
