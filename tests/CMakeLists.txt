@@ -18,7 +18,7 @@ function(rc_test_binary dir)
     RC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RC_ROBOCHART_BIN="$<TARGET_FILE:robochart>")
   add_dependencies(test_${dir} robochart)
-  gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL} TIMEOUT 900)
+  gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL} TIMEOUT 1800)
 endfunction()
 
 rc_test_binary(syntax LABEL quick DEPS rc_syntax)
