@@ -24,6 +24,7 @@
 
 #include "codegen/generated_project.h"
 #include "codegen/random_scripts.h"
+#include "codegen/trace_replay.h"
 #include "semantics/instantiation.h"
 #include "semantics/replay.h"
 #include "semantics/system_build.h"
@@ -249,19 +250,6 @@ std::vector<std::string> beforeMissedDeadline(const std::vector<std::string>& tr
     kept.push_back(e);
   }
   return kept;
-}
-
-// Empty when the trace is one of `system` (the finite timed semantics); else why not.
-std::string replayOn(semantics::RoboChartSystem& system, const std::vector<std::string>& trace) {
-  semantics::ReplayResult r = semantics::replayTrace(system, trace);
-  if (!r.error.empty()) return r.error;
-  if (r.conforms) return {};
-  std::string why = "event ";
-  why += std::to_string(r.accepted + 1);
-  why += " '";
-  why += r.rejected;
-  why += "' is not possible there";
-  return why;
 }
 
 void checkCorpus(const std::string& name, int scripts, int cycles) {

@@ -12,23 +12,10 @@
 
 namespace rc::testing {
 
-// Empty when `trace` is a trace of `module`; otherwise why not.
-inline std::string replayTrace(const sema::Model& model, const ast::Decl& module,
-                               const std::vector<std::pair<std::string, std::string>>& sets,
-                               const std::vector<std::string>& trace,
-                               semantics::DomainKind domain = semantics::DomainKind::Finite) {
-  DiagnosticEngine diags;
-  semantics::InstantiationRequest request;
-  request.timed = true;
-  request.sets = sets;
-  request.domain = domain;
-  auto inst = semantics::instantiate(model, request, diags);
-  if (!inst) return "cannot instantiate the model";
-  semantics::SystemOptions options;
-  options.timed = true;
-  auto system = semantics::buildSystem(model, module, *inst, options, diags);
-  if (!system) return "cannot build the semantics";
-  semantics::ReplayResult r = semantics::replayTrace(*system, trace);
+// Empty when `trace` is a trace of the built `system`; otherwise why not (with what the model
+// allows there).
+inline std::string replayOn(semantics::RoboChartSystem& system, const std::vector<std::string>& trace) {
+  semantics::ReplayResult r = semantics::replayTrace(system, trace);
   if (!r.error.empty()) return r.error;
   if (r.conforms) return {};
   // Appended piece by piece (GCC 12 at -O3 warns wrongly about `"…" + std::string`).
@@ -47,6 +34,25 @@ inline std::string replayTrace(const sema::Model& model, const ast::Decl& module
     why += ".<any value>";
   }
   return why;
+}
+
+// Empty when `trace` is a trace of `module`; otherwise why not.
+inline std::string replayTrace(const sema::Model& model, const ast::Decl& module,
+                               const std::vector<std::pair<std::string, std::string>>& sets,
+                               const std::vector<std::string>& trace,
+                               semantics::DomainKind domain = semantics::DomainKind::Finite) {
+  DiagnosticEngine diags;
+  semantics::InstantiationRequest request;
+  request.timed = true;
+  request.sets = sets;
+  request.domain = domain;
+  auto inst = semantics::instantiate(model, request, diags);
+  if (!inst) return "cannot instantiate the model";
+  semantics::SystemOptions options;
+  options.timed = true;
+  auto system = semantics::buildSystem(model, module, *inst, options, diags);
+  if (!system) return "cannot build the semantics";
+  return replayOn(*system, trace);
 }
 
 }  // namespace rc::testing
