@@ -68,11 +68,16 @@ struct Run {
   std::string output;
 };
 
+// `robochart conform` of the file `trace` (and options after it) of project `p` on `target` of its m.rct.
+Run conformIn(const TempProject& p, const std::string& target, const std::string& trace) {
+  auto r = runRobochart("conform " + p.path() + "/m.rct --no-warnings --target " + target + " --trace " + p.path() +
+                        "/" + trace);
+  return {r.status, r.output};
+}
+
 Run conform(const std::string& target, const std::string& trace, const std::string& extra = "") {
   TempProject p(Files{{"m.rct", kModel}, {"t.trace", trace}}, "rc-conform");
-  auto r = runRobochart("conform " + p.path() + "/m.rct --no-warnings --target " + target + " --trace " + p.path() +
-                        "/t.trace " + extra);
-  return {r.status, r.output};
+  return conformIn(p, target, "t.trace " + extra);
 }
 
 TEST(Conform, ExactTraceOfAMachineConforms) {
@@ -193,10 +198,9 @@ stm Add {
   TempProject p(Files{{"m.rct", model}, {"t.trace", "q::Add::pair.in.(1, 2)\nq::Add::sum.out.3\ntock\n"},
                       {"bad.trace", "q::Add::pair.in.(1, 2)\nq::Add::sum.out.4\n"}},
                 "rc-conform-tuple");
-  const std::string base = "conform " + p.path() + "/m.rct --no-warnings --target q::Add --trace " + p.path();
-  auto ok = runRobochart(base + "/t.trace");
+  auto ok = conformIn(p, "q::Add", "t.trace");
   EXPECT_EQ(ok.status, 0) << ok.output;
-  auto bad = runRobochart(base + "/bad.trace");
+  auto bad = conformIn(p, "q::Add", "bad.trace");
   EXPECT_EQ(bad.status, 1) << bad.output;
   EXPECT_NE(bad.output.find("q::Add::sum.out.3"), std::string::npos) << bad.output;
 }
@@ -219,10 +223,9 @@ stm Len {
                       {"t.trace", "q::Len::s.in.<1.5, 2>\nq::Len::n.out.2\nq::Len::s.in.<>\nq::Len::n.out.0\ntock\n"},
                       {"bad.trace", "q::Len::s.in.<1.5, 2, 3>\nq::Len::n.out.2\n"}},
                 "rc-conform-seq");
-  const std::string base = "conform " + p.path() + "/m.rct --no-warnings --target q::Len --trace " + p.path();
-  auto ok = runRobochart(base + "/t.trace");
+  auto ok = conformIn(p, "q::Len", "t.trace");
   EXPECT_EQ(ok.status, 0) << ok.output;
-  auto bad = runRobochart(base + "/bad.trace");
+  auto bad = conformIn(p, "q::Len", "bad.trace");
   EXPECT_EQ(bad.status, 1) << bad.output;
   EXPECT_NE(bad.output.find("bad.trace:2:"), std::string::npos) << bad.output;
 }
