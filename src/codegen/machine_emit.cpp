@@ -71,7 +71,7 @@ class DefEmitter {
            plan_.structure.instances[instance_].name + ")\n";
     out += "class " + cls_ + " final : public robochart::Behaviour {\n public:\n";    // The runner reads the tables as constants and the frame's arrays directly.
     out += "  static constexpr const robochart::DefInfo& kInfo = kInfo_" + cls_ +
-           ";\n  template <class>\n  friend class robochart::MachineRunner;\n";
+           ";\n  template <class>\n  friend class robochart::MachineRunner;\n  friend struct robochart::FrameRules;\n";
     out += "  " + cls_ + "(Channels& ch, " + inst + "& self)\n      : robochart::Behaviour(kInfo_" + cls_ +
            ", during_, deadlines_, clocks_, entryClocks_), ch_(ch), self_(self) {}\n";
     for (std::size_t i = 0; i < def_.variables.size(); ++i) {
@@ -91,6 +91,9 @@ class DefEmitter {
       out += "  " + t + " p_" + identifier(def_.params[i]->name.text) + "{};\n";
     }
     out += hooks;
+    // since(C) without the walk to a caller's clock when C is the frame's own (the walk is
+    // Behaviour::since, for an operation's required clocks).
+    out += "  std::int64_t since(int slot) const { return kInfo.clockRequired[slot] ? robochart::Behaviour::since(slot) : clocks_[slot]; }\n";
     out += "\n private:\n" + transitionFunctions() + helpers;
     out += "  [[maybe_unused]] Channels& ch_;\n  [[maybe_unused]] " + inst + "& self_;\n";
     if (uniqueCaller_ >= 0)
@@ -256,11 +259,13 @@ class DefEmitter {
           // The value is computed first: a data fault (an index outside a sequence, a sequence
           // beyond its capacity) stops here, before anything is stored.
           const std::string cpp = cppType(plan_.model, type, plan_.exact);
-          assign += c + "{\n      const " + cpp + " value = " + emitExprAs(scope_, *in.expr, type) +
-                    ";\n      if (robochart::hasDataFault()) return false;\n";
+          std::string body = "{\n    const " + cpp + " value = " + emitExprAs(scope_, *in.expr, type) +
+                             ";\n    if (robochart::hasDataFault()) return false;\n";
           if (!fits.empty())  // exact: a value outside the variable's type blocks the statement
-            assign += "      if (!(" + fits + ")) return false;\n";
-          assign += "      " + lhs + " = value;\n" + seen + "      return true;\n    }\n";
+            body += "    if (!(" + fits + ")) return false;\n";
+          body += "    " + lhs + " = value;\n" + seen + "    return true;\n  }\n";
+          assignCode_[static_cast<int>(pc)] = body;
+          assign += c + "return assign_" + str(static_cast<int>(pc)) + "();\n";
           break;
         }
         case OpCode::JumpIfFalse:
@@ -274,37 +279,41 @@ class DefEmitter {
               unsupported(scope_, in.range, "this set of durations in a wait");
               break;
             }
-            amount += c + "return static_cast<std::int64_t>(" + shortest + ");\n";
+            amountCode_[static_cast<int>(pc)] = "static_cast<std::int64_t>(" + shortest + ")";
             break;
           }
-          amount += c + "return static_cast<std::int64_t>(" + emitExpr(scope_, *in.expr) + ");\n";
+          amountCode_[static_cast<int>(pc)] = "static_cast<std::int64_t>(" + emitExpr(scope_, *in.expr) + ")";
           break;
         case OpCode::DeadlineBegin:
           if (!isNumeric(plan_.model.typeOf(*in.expr))) {
             unsupported(scope_, in.range, "a wait or deadline that is not a number");
             break;
           }
-          amount += c + "return static_cast<std::int64_t>(" + emitExpr(scope_, *in.expr) + ");\n";
+          amountCode_[static_cast<int>(pc)] = "static_cast<std::int64_t>(" + emitExpr(scope_, *in.expr) + ")";
           break;
         case OpCode::Output:
           used_[in.event] |= 2;
-          communicate += c + sendChecked(in.event, in.expr);
+          communicateCode_[static_cast<int>(pc)] = sendChecked(in.event, in.expr);
           break;
         case OpCode::Input: {
           used_[in.event] |= 1;
           const std::string type = eventType(in.event);
-          communicate += c + "{\n" + quickReject(in.event, "      ") + "      " + type + " value{};\n      if (!receive_" + eventId(in.event) + "(value, [](const " +
-                         type + "&) { return true; })) return false;\n      " + storeInput(in.inputVar, "value") +
-                         "\n      return true;\n    }\n";
+          communicateCode_[static_cast<int>(pc)] =
+              "{\n" + quickReject(in.event, "      ") + "      " + type + " value{};\n      if (!receive_" + eventId(in.event) +
+              "(value, [](const " + type + "&) { return true; })) return false;\n      " + storeInput(in.inputVar, "value") +
+              "\n      return true;\n    }\n";
           break;
         }
         case OpCode::CallUndefined:
-          communicate += c + "{\n" + platformCall(in) + "      return true;\n    }\n";
+          communicateCode_[static_cast<int>(pc)] = "{\n" + platformCall(in) + "      return true;\n    }\n";
           break;
         default:  // CallDefined: call(), written once the holder struct is complete
           break;
       }
     }
+    for (const auto& [pc, code] : amountCode_) amount += "    case " + str(pc) + ": return amount_" + str(pc) + "();\n";
+    for (const auto& [pc, code] : communicateCode_)
+      communicate += "    case " + str(pc) + ": return communicate_" + str(pc) + "();\n";
     auto hook = [](const std::string& signature, const std::string& var, const std::string& cases,
                    const std::string& fallback) {
       return "  " + signature + " override {\n    switch (" + var + ") {\n" + cases +
@@ -321,6 +330,7 @@ class DefEmitter {
     out += "  robochart::Behaviour* call(int pc) override;\n";
     out += syncHooks();
     out += takeTransition();
+    out += compiledTransitions();
     return out;
   }
 
@@ -330,7 +340,165 @@ class DefEmitter {
     std::string out;
     for (const auto& [i, expr] : guardCode_) out += "  bool guard_" + str(i) + "() { return " + expr + "; }\n";
     for (const auto& [i, code] : triggerCode_) out += "  bool trigger_" + str(i) + "() " + code;
+    for (const auto& [pc, code] : assignCode_) out += "  bool assign_" + str(pc) + "() " + code;
+    for (const auto& [pc, code] : amountCode_) out += "  std::int64_t amount_" + str(pc) + "() { return " + code + "; }\n";
+    for (const auto& [pc, code] : communicateCode_) out += "  bool communicate_" + str(pc) + "() " + code;
     return out;
+  }
+
+  // One code block as straight-line C++, for a compiled transition (compiledTransitions): each
+  // instruction as the runner's settle/mainMove would run it, with a direct call of its hook.
+  // Where settle would stop or the code does not compile an instruction (a communication that
+  // cannot happen now, a wait, an operation call, a jump), it hands over: `position` sets where the
+  // frame is (with main_.pc the instruction) and fire_<t> returns false, so the runner goes on
+  // from there. `handedOver` says the block ends in such an unconditional return.
+  std::string compiledBlock(int start, const std::string& position, bool& handedOver) {
+    std::string out;
+    handedOver = false;
+    for (int pc = start; pc != kNone && pc < static_cast<int>(def_.code.size()); ++pc) {
+      const Instr& in = def_.code[pc];
+      const std::string handOver = "{ " + position + "main_.pc = " + str(pc) + "; return false; }";
+      switch (in.op) {
+        case OpCode::End:
+          return out;
+        case OpCode::Assign:
+          if (assignCode_.count(pc)) out += "    if (!assign_" + str(pc) + "()) " + handOver + "\n";
+          break;
+        case OpCode::Output:
+        case OpCode::Input:
+        case OpCode::CallUndefined:
+          if (communicateCode_.count(pc)) out += "    if (!communicate_" + str(pc) + "()) " + handOver + "\n";
+          break;
+        case OpCode::Reset:
+          if (in.slot < static_cast<int>(def_.clockRequired.size()) && def_.clockRequired[in.slot])
+            out += "    robochart::FrameRules::resetClock(*this, " + str(in.slot) + ");\n";
+          else
+            out += "    clocks_[" + str(in.slot) + "] = 0;\n";
+          break;
+        case OpCode::DeadlineBegin:
+          out += "    deadlines_[" + str(in.slot) + "] = std::max<std::int64_t>(0, " +
+                 (amountCode_.count(pc) ? "amount_" + str(pc) + "()" : std::string("0")) + ") + 1;\n";
+          break;
+        case OpCode::DeadlineEnd:
+          out += "    deadlines_[" + str(in.slot) + "] = 0;\n";
+          break;
+        default:  // Wait, CallDefined, Jump, JumpIfFalse: the runner's rules
+          out += "    " + handOver + "\n";
+          handedOver = true;
+          return out;
+      }
+    }
+    return out;
+  }
+
+  // FrameRules::beginFire for transition t, with its resets and depths known.
+  std::string beginFireCode(const Transition& tr, int t) {
+    std::string out;
+    for (int slot : tr.resets)
+      out += slot < static_cast<int>(def_.clockRequired.size()) && def_.clockRequired[slot]
+                 ? "    robochart::FrameRules::resetClock(*this, " + str(slot) + ");\n"
+                 : "    clocks_[" + str(slot) + "] = 0;\n";
+    if (def_.hasDuring)
+      for (int k = def_.nodes[tr.source].depth; k < def_.maxDepth; ++k) out += "    during_[" + str(k) + "] = robochart::Thread{};\n";
+    for (int k = 0; k < def_.deadlineSlots; ++k) out += "    deadlines_[" + str(k) + "] = 0;\n";
+    const std::string depth = str(def_.nodes[tr.target].depth);
+    out += "    enterDepth_ = mode_ == robochart::Mode::Stable ? " + depth + " : std::min(enterDepth_, " + depth + ");\n";
+    out += "    mode_ = robochart::Mode::Exiting;\n    transition_ = " + str(t) + ";\n    exiting_ = leaf_;\n    main_ = robochart::Thread{};\n";
+    return out;
+  }
+
+  // FrameRules::becomeStable with `node` the new leaf, then the runner's settle of a stable frame
+  // (each during thread started here moves past an End or starts its wait).
+  std::string becomeStableCode(int node) {
+    std::string out = "    mode_ = robochart::Mode::Stable;\n    main_ = robochart::Thread{};\n    transition_ = robochart::kNone;\n"
+                      "    exiting_ = robochart::kNone;\n    transitionDeadlineReported_ = false;\n";
+    for (int n = node; n != kNone; n = def_.nodes[n].parent) {
+      const Node& nd = def_.nodes[n];
+      const std::string d = str(nd.depth);
+      std::string started;
+      if (def_.hasDuring)
+        started += "      during_[" + d + "] = robochart::Thread{" + str(nd.during) + ", 0};\n" +
+                   (nd.during != kNone ? "      robochart::FrameRules::normalizeDuring(*this, " + d + ");\n" : "");
+      if (def_.usesSinceEntry) started += "      entryClocks_[" + d + "] = 0;\n";
+      if (!started.empty()) out += "    if (" + d + " >= enterDepth_) {\n" + started + "    }\n";
+    }
+    return out + "    enterDepth_ = 0;\n";
+  }
+
+  bool inSubtree(int node, int root) const {
+    for (int n = node; n != kNone; n = def_.nodes[n].parent)
+      if (n == root) return true;
+    return false;
+  }
+
+  // fire_<t>: transition t taken from the frame's leaf (its trigger's communication done), as the
+  // runner's fire and settle would take it — exit actions from the leaf up to the source, the
+  // action, the target's entry — written out with the blocks compiled. True when the frame is
+  // settled (stable, at a pseudo-state or terminating); false when the runner must settle it from
+  // the position set. fireCompiled(t) is what the runner calls (MachineRunner::fire).
+  std::string compiledTransitions() {
+    std::string out, cases;
+    for (std::size_t i = 0; i < def_.transitions.size(); ++i) {
+      const int t = static_cast<int>(i);
+      const Transition& tr = def_.transitions[i];
+      cases += "      case " + str(t) + ": return fire_" + str(t) + "();\n";
+      std::string body = beginFireCode(tr, t);
+      bool handedOver = false;
+      // Exit actions: per possible leaf (the source or a node inside it), its chain up to the source.
+      std::string exitCases, silentLeaves;
+      for (std::size_t n = 0; n < def_.nodes.size(); ++n) {
+        if (!inSubtree(static_cast<int>(n), tr.source)) continue;
+        std::string chain;
+        bool chainHandsOver = false;
+        for (int m = static_cast<int>(n); m != kNone && !chainHandsOver; m = m == tr.source ? kNone : def_.nodes[m].parent)
+          chain += compiledBlock(def_.nodes[m].exit, "exiting_ = " + str(m) + "; ", chainHandsOver);
+        if (chain.empty()) {
+          silentLeaves += "      case " + str(static_cast<int>(n)) + ":\n";
+          continue;
+        }
+        exitCases += "      case " + str(static_cast<int>(n)) + ": {\n" + chain + (chainHandsOver ? "" : "    break;\n") + "      }\n";
+      }
+      if (!exitCases.empty())
+        body += "    switch (leaf_) {\n" + exitCases + silentLeaves + (silentLeaves.empty() ? "" : "        break;\n") +
+                "      default:\n        main_ = robochart::Thread{kInfo.nodes[leaf_].exit, 0};\n        return false;\n    }\n";
+      body += "    exiting_ = robochart::kNone;\n    mode_ = robochart::Mode::Action;\n";
+      body += compiledBlock(tr.action, "", handedOver);
+      if (!handedOver) {
+        // FrameRules::enterTarget and blockEnd for this target.
+        const Node& target = def_.nodes[tr.target];
+        body += "    leaf_ = " + str(tr.target) + ";\n    transition_ = robochart::kNone;\n    main_ = robochart::Thread{};\n";
+        bool settled = true;  // false: a terminating operation, which the runner's settle pops
+        switch (target.kind) {
+          case NodeKind::Junction:
+          case NodeKind::Initial:
+            body += "    mode_ = robochart::Mode::AtPseudo;\n";
+            break;
+          case NodeKind::State:
+            body += "    mode_ = robochart::Mode::Entering;\n";
+            body += compiledBlock(target.entry, "", handedOver);
+            if (handedOver) break;
+            if (target.initial != kNone)
+              body += "    main_ = robochart::Thread{};\n    leaf_ = " + str(target.initial) + ";\n    mode_ = robochart::Mode::AtPseudo;\n";
+            else
+              body += becomeStableCode(tr.target);
+            break;
+          case NodeKind::Final:
+            if (def_.usesSinceEntry) body += "    entryClocks_[" + str(target.depth) + "] = 0;\n";
+            if (target.parent == kNone) {
+              body += "    mode_ = robochart::Mode::Terminating;\n    enterDepth_ = 0;\n";
+              settled = !def_.isOperation;
+            } else {
+              body += becomeStableCode(tr.target);
+            }
+            break;
+        }
+        if (!handedOver) body += settled ? "    return true;\n" : "    return false;\n";
+      }
+      // Out of line: the scan (stepTransition) stays small for the cycles in which nothing fires.
+      out += "  [[gnu::noinline]] bool fire_" + str(t) + "() {\n" + body + "  }\n";
+    }
+    return out + "\n public:\n  bool fireCompiled(int t) {\n    switch (t) {\n" + cases +
+           "      default: break;\n    }\n    return false;\n  }\n";
   }
 
   // The runner's enabled(t) (machine.h) as an expression: an `else` condition holds when no other
@@ -371,8 +539,21 @@ class DefEmitter {
       if (body.empty()) continue;
       cases += "      case " + str(static_cast<int>(n)) + ":  // " + def_.nodes[n].path + "\n" + body + "        return -1;\n";
     }
+    // stepTransition: the same scan, firing what it takes (fire_<t>) in the same switch.
+    std::string stepCases = cases;
+    for (std::size_t t = 0; t < def_.transitions.size(); ++t) {
+      const std::string from = ") return " + str(static_cast<int>(t)) + ";  //";
+      const std::string to = ") return fire_" + str(static_cast<int>(t)) + "() ? 1 : 2;  //";
+      for (std::size_t at = stepCases.find(from); at != std::string::npos; at = stepCases.find(from, at + to.size()))
+        stepCases.replace(at, from.size(), to);
+    }
+    const std::string none = "        return -1;\n";
+    for (std::size_t at = stepCases.find(none); at != std::string::npos; at = stepCases.find(none, at))
+      stepCases.replace(at, none.size(), "        return 0;\n");
     return "  int takeTransition([[maybe_unused]] int leaf, [[maybe_unused]] int enteredDepth) {\n    switch (leaf) {\n" + cases +
-           "      default: break;\n    }\n    return -1;\n  }\n";
+           "      default: break;\n    }\n    return -1;\n  }\n" +
+           "  int stepTransition([[maybe_unused]] int enteredDepth) {\n    switch (leaf_) {\n" + stepCases +
+           "      default: break;\n    }\n    return 0;\n  }\n";
   }
 
   // `return send_e(v);`, the value computed first: after a data fault nothing is sent.
@@ -638,6 +819,9 @@ class DefEmitter {
   std::map<int, int> used_;  // event → 1 received, 2 sent
   std::map<int, std::string> guardCode_;    // transition → its guard expression
   std::map<int, std::string> triggerCode_;  // transition → the body of its trigger function
+  std::map<int, std::string> assignCode_;       // instruction → the body of assign_<pc>
+  std::map<int, std::string> amountCode_;       // instruction → the expression of amount_<pc>
+  std::map<int, std::string> communicateCode_;  // instruction → the body of communicate_<pc>
   int uniqueCaller_ = -1;    // an operation with one calling definition: it
   const std::map<int, std::set<int>>* callers_;  // per definition, the definitions that call it
 };

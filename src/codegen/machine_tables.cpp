@@ -107,12 +107,14 @@ void emitDefTables(const MachineDef& def, const std::string& cls, const std::vec
   for (std::size_t i = 0; i < def.clocks.size(); ++i)
     out += std::string(i ? ", " : "") + (i < def.clockRequired.size() && def.clockRequired[i] ? "true" : "false");
   out += "};\n";
+  const bool hasWait = std::any_of(def.code.begin(), def.code.end(), [](const semantics::Instr& in) { return in.op == semantics::OpCode::Wait; });
   out += "inline constexpr robochart::DefInfo kInfo_" + cls + " = {\n    " + stringLiteral(def.name) + ", " +
          (def.isOperation ? "true" : "false") + ", kNodes_" + cls + ", kOutgoing_" + cls + ", kTransitions_" +
          cls + ", kResets_" + cls + ", kCode_" + cls + ",\n    " + str(def.topInitial) + ", " +
          str(def.maxDepth) + ", " + str(static_cast<int>(def.clocks.size())) + ", " + str(def.deadlineSlots) +
          ", " + (def.hasDuring ? "true" : "false") + ", " + (def.usesSinceEntry ? "true" : "false") + ", " +
-         std::to_string(def.clockCap) + ", kClockNames_" + cls + ", kClockRequired_" + cls + ", kEventSync_" + cls + "};\n\n";
+         std::to_string(def.clockCap) + ", kClockNames_" + cls + ", kClockRequired_" + cls + ", kEventSync_" + cls + ", " +
+         (hasWait ? "true" : "false") + "};\n\n";
 }
 
 }  // namespace rc::codegen

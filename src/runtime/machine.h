@@ -72,6 +72,7 @@ struct DefInfo {
   const char* const* clockNames;
   const bool* clockRequired;  // an operation's clock that is its caller's clock of that name
   const int* eventSync;       // per event: its synchronous connection, kNone when it has none
+  bool hasWait;               // some block has a wait
 };
 
 enum class Mode : std::uint8_t { AtPseudo, Entering, Stable, Exiting, Action, Terminating, Done };
@@ -138,6 +139,7 @@ class Behaviour {
  private:
   template <class>
   friend class MachineRunner;
+  friend struct FrameRules;
   void resetClock(int slot) {
     Behaviour* owner = this;
     while (owner->below_ && owner->info_.clockRequired[slot]) {
@@ -158,6 +160,10 @@ class Behaviour {
   std::int64_t* clocks_;
   std::int64_t* entryClocks_;
   Behaviour* below_ = nullptr;  // the frame that called this operation
+
+ protected:
+  // The frame's position, read and set by the runner and by a generated class's compiled
+  // transitions (fire_<t>, which follow the same rules as MachineRunner::fire and settle).
   int leaf_ = kNone;
   Mode mode_ = Mode::AtPseudo;
   int transition_ = kNone;
@@ -166,6 +172,148 @@ class Behaviour {
   int caller_ = -1;  // the during thread (depth) of the frame below that called, or -1 (main)
   bool transitionDeadlineReported_ = false;
   Thread main_;
+};
+
+// The rules that change one frame only (no other frame, no reporter): shared by the runner and
+// the compiled transitions of generated classes, so both move a frame the same way. For a
+// generated class F the tables are its constexpr `kInfo`.
+struct FrameRules {
+  template <class F>
+  static const DefInfo& def(const F& f) {
+    if constexpr (std::is_same_v<F, Behaviour>) return f.info_;
+    else return F::kInfo;
+  }
+
+  static void resetClock(Behaviour& f, int slot) { f.resetClock(slot); }
+
+  // Transition t starts (its trigger taken): clock resets, the during actions of the source and
+  // below stop, deadlines end, the frame exits its leaf. The caller then runs the exit actions.
+  template <class F>
+  static void beginFire(F& f, int t) {
+    const DefInfo& d = def(f);
+    const TransitionInfo& tr = d.transitions[t];
+    for (int i = 0; i < tr.resetCount; ++i) {
+      const int slot = d.resets[tr.firstReset + i];
+      if (d.clockRequired[slot]) f.resetClock(slot);
+      else f.clocks_[slot] = 0;  // the frame's own clock (always, in a machine)
+    }
+    const int sourceDepth = d.nodes[tr.source].depth;
+    if (d.hasDuring)
+      for (int k = sourceDepth; k < d.maxDepth; ++k) f.during_[k] = Thread{};
+    for (int s = 0; s < d.deadlineSlots; ++s) f.deadlines_[s] = 0;
+    const int targetDepth = d.nodes[tr.target].depth;
+    f.enterDepth_ = f.mode_ == Mode::Stable ? targetDepth : std::min(f.enterDepth_, targetDepth);
+    f.mode_ = Mode::Exiting;
+    f.transition_ = t;
+    f.exiting_ = f.leaf_;
+    f.main_ = Thread{};
+  }
+
+  template <class F>
+  static void becomeStable(F& f) {
+    const DefInfo& d = def(f);
+    f.mode_ = Mode::Stable;
+    f.main_ = Thread{};
+    f.transition_ = kNone;
+    f.exiting_ = kNone;
+    f.transitionDeadlineReported_ = false;
+    if (d.hasDuring)
+      for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent)
+        if (d.nodes[n].depth >= f.enterDepth_) f.during_[d.nodes[n].depth] = Thread{d.nodes[n].during, 0};
+    // A composite state counts sinceEntry from when its inner state has been entered too.
+    if (d.usesSinceEntry)
+      for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent)
+        if (d.nodes[n].depth >= f.enterDepth_) f.entryClocks_[d.nodes[n].depth] = 0;
+    f.enterDepth_ = 0;
+  }
+
+  template <class F>
+  static void enterTarget(F& f, int t) {
+    const DefInfo& d = def(f);
+    const TransitionInfo& tr = d.transitions[t];
+    f.leaf_ = tr.target;
+    f.transition_ = kNone;
+    f.exiting_ = kNone;
+    f.main_ = Thread{};
+    const NodeInfo& n = d.nodes[tr.target];
+    switch (n.kind) {
+      case NodeKind::Junction:
+      case NodeKind::Initial:
+        f.mode_ = Mode::AtPseudo;
+        break;
+      case NodeKind::State:
+        f.mode_ = Mode::Entering;
+        f.main_.pc = n.entry;
+        break;
+      case NodeKind::Final:
+        if (d.usesSinceEntry) f.entryClocks_[n.depth] = 0;
+        if (n.parent == kNone) {
+          f.mode_ = Mode::Terminating;
+          f.enterDepth_ = 0;
+        } else {
+          becomeStable(f);
+        }
+        break;
+    }
+  }
+
+  // The code block on the main thread has finished: the next phase.
+  template <class F>
+  static void blockEnd(F& f) {
+    const DefInfo& d = def(f);
+    f.main_ = Thread{};
+    switch (f.mode_) {
+      case Mode::Entering: {
+        const NodeInfo& n = d.nodes[f.leaf_];
+        if (n.initial != kNone) {
+          f.leaf_ = n.initial;
+          f.mode_ = Mode::AtPseudo;
+        } else {
+          becomeStable(f);
+        }
+        break;
+      }
+      case Mode::Exiting: {
+        const TransitionInfo& tr = d.transitions[f.transition_];
+        if (f.exiting_ == tr.source) {
+          f.mode_ = Mode::Action;
+          f.exiting_ = kNone;
+          f.main_.pc = tr.action;
+        } else {
+          f.exiting_ = d.nodes[f.exiting_].parent;
+          f.main_.pc = d.nodes[f.exiting_].exit;
+        }
+        break;
+      }
+      case Mode::Action:
+        enterTarget(f, f.transition_);
+        break;
+      default:
+        break;
+    }
+  }
+
+  // A during thread whose next instruction is an End or a started wait needs no move.
+  template <class F>
+  static void normalizeDuring(F& f, int k) {
+    const DefInfo& d = def(f);
+    for (int guard = 0; guard < 1000; ++guard) {
+      Thread& t = f.during_[k];
+      if (t.pc == kNone) return;
+      const InstrInfo& in = d.code[t.pc];
+      if (in.op == Op::End) {
+        t = Thread{};
+        return;
+      }
+      if (in.op != Op::Wait || t.wait > 0) return;
+      std::int64_t n = f.amount(t.pc);
+      if (n > 0) {
+        t.wait = n;
+        return;
+      }
+      ++t.pc;
+    }
+  }
 };
 
 // The side of a machine instance a peer on a synchronous connection completes (machine_emit's
@@ -214,6 +362,7 @@ class MachineRunner final : public SyncPeer {
   // machine can do nothing more without new input or time passing.
   bool step() {
     if (failed_) return false;
+    if (size_ == 1) return stepFrame(instance_.machine);  // no operation running: nothing to interrupt
     if (onTop([&](auto& f) { return stepFrame(f); })) return true;
     // Transitions of the frames below an operation called from a during action interrupt it.
     for (int k = size_ - 1; k >= 1; --k) {
@@ -240,6 +389,16 @@ class MachineRunner final : public SyncPeer {
   // stop there (a timelock of the model), which real time cannot do.
   bool canTock() {
     bool ok = true;
+    if (size_ == 1) {
+      auto& f = instance_.machine;
+      for (int s = 0; s < def(f).deadlineSlots; ++s)
+        if (f.deadlines_[s] == 1) {
+          reporter_.report(name_, "missed deadline", where(f));
+          f.deadlines_[s] = 0;
+          ok = false;
+        }
+      return canTockAtTop(f, ok);
+    }
     forEachFrame([&](auto& f) {
       for (int s = 0; s < def(f).deadlineSlots; ++s)
         if (f.deadlines_[s] == 1) {
@@ -253,6 +412,12 @@ class MachineRunner final : public SyncPeer {
 
   // One time unit passes: clocks, deadlines and waits advance.
   void tock() {
+    if (size_ == 1) {
+      auto& f = instance_.machine;
+      advanceClocks(f);
+      if (advanceWaits(f)) settle();
+      return;
+    }
     forEachFrame([&](auto& f) { advanceClocks(f); });
     if (onTop([&](auto& f) { return advanceWaits(f); })) settle();
   }
@@ -285,10 +450,7 @@ class MachineRunner final : public SyncPeer {
 
   // The frame's tables: compile-time constants for a generated class (its `kInfo`).
   template <class F>
-  static const DefInfo& def(const F& f) {
-    if constexpr (std::is_same_v<F, Behaviour>) return f.info_;
-    else return F::kInfo;
-  }
+  static const DefInfo& def(const F& f) { return FrameRules::def(f); }
 
   // The first transition of stable frame f's leaf, then of its ancestors (declaration order
   // within a node), that is enabled and whose trigger's communication has happened; it is not
@@ -328,18 +490,10 @@ class MachineRunner final : public SyncPeer {
   bool stepFrame(F& f) {
     const DefInfo& d = def(f);
     switch (f.mode_) {
-      case Mode::AtPseudo: {
-        const int t = takeTransition(f, f.enterDepth_);
-        if (t == kNone) return false;
-        fire(f, t);
-        return true;
-      }
+      case Mode::AtPseudo:
+        return takeAndFire(f, f.enterDepth_);
       case Mode::Stable: {
-        const int t = takeStableTransition(f);
-        if (t != kNone) {
-          fire(f, t);
-          return true;
-        }
+        if (takeAndFire(f, kAllDepths)) return true;
         if (d.hasDuring)
           for (int k = 0; k < d.maxDepth; ++k)
             if (duringMove(f, k)) return true;
@@ -365,6 +519,23 @@ class MachineRunner final : public SyncPeer {
     size_ = k;  // abandon the operations above g
     fire(g, t);
     return true;
+  }
+
+  // takeTransition, then fire what it took; false when nothing was enabled. A generated class
+  // does both in one switch (stepTransition: 0 nothing, 1 fired and settled, 2 fired and the
+  // rules must settle it).
+  template <class F>
+  bool takeAndFire(F& f, int enteredDepth) {
+    if constexpr (!std::is_same_v<F, Behaviour>) {  // a generated class
+      const int r = f.stepTransition(enteredDepth);
+      if (r == 2) settle();
+      return r != 0;
+    } else {
+      const int t = takeTransition(f, enteredDepth);
+      if (t == kNone) return false;
+      fire(f, t);
+      return true;
+    }
   }
 
   template <class F>
@@ -427,6 +598,7 @@ class MachineRunner final : public SyncPeer {
   template <class F>
   bool advanceWaits(F& f) {
     const DefInfo& d = def(f);
+    if (!d.hasWait) return false;
     bool resettle = false;
     if (f.main_.pc != kNone && f.main_.wait > 0 && --f.main_.wait == 0) {
       ++f.main_.pc;
@@ -493,106 +665,29 @@ class MachineRunner final : public SyncPeer {
   }
 
   template <class F>
-  void becomeStable(F& f) {
-    const DefInfo& d = def(f);
-    f.mode_ = Mode::Stable;
-    f.main_ = Thread{};
-    f.transition_ = kNone;
-    f.exiting_ = kNone;
-    f.transitionDeadlineReported_ = false;
-    if (d.hasDuring)
-      for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent)
-        if (d.nodes[n].depth >= f.enterDepth_) f.during_[d.nodes[n].depth] = Thread{d.nodes[n].during, 0};
-    // A composite state counts sinceEntry from when its inner state has been entered too.
-    if (d.usesSinceEntry)
-      for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent)
-        if (d.nodes[n].depth >= f.enterDepth_) f.entryClocks_[d.nodes[n].depth] = 0;
-    f.enterDepth_ = 0;
-  }
+  void becomeStable(F& f) { FrameRules::becomeStable(f); }
 
   template <class F>
-  void enterTarget(F& f, int t) {
-    const DefInfo& d = def(f);
-    const TransitionInfo& tr = d.transitions[t];
-    f.leaf_ = tr.target;
-    f.transition_ = kNone;
-    f.exiting_ = kNone;
-    f.main_ = Thread{};
-    const NodeInfo& n = d.nodes[tr.target];
-    switch (n.kind) {
-      case NodeKind::Junction:
-      case NodeKind::Initial:
-        f.mode_ = Mode::AtPseudo;
-        break;
-      case NodeKind::State:
-        f.mode_ = Mode::Entering;
-        f.main_.pc = n.entry;
-        break;
-      case NodeKind::Final:
-        if (d.usesSinceEntry) f.entryClocks_[n.depth] = 0;
-        if (n.parent == kNone) {
-          f.mode_ = Mode::Terminating;
-          f.enterDepth_ = 0;
-        } else {
-          becomeStable(f);
-        }
-        break;
-    }
-  }
+  void enterTarget(F& f, int t) { FrameRules::enterTarget(f, t); }
 
-  // The code block on the main thread has finished: the next phase.
   template <class F>
-  void blockEnd(F& f) {
-    const DefInfo& d = def(f);
-    f.main_ = Thread{};
-    switch (f.mode_) {
-      case Mode::Entering: {
-        const NodeInfo& n = d.nodes[f.leaf_];
-        if (n.initial != kNone) {
-          f.leaf_ = n.initial;
-          f.mode_ = Mode::AtPseudo;
-        } else {
-          becomeStable(f);
-        }
-        break;
-      }
-      case Mode::Exiting: {
-        const TransitionInfo& tr = d.transitions[f.transition_];
-        if (f.exiting_ == tr.source) {
-          f.mode_ = Mode::Action;
-          f.exiting_ = kNone;
-          f.main_.pc = tr.action;
-        } else {
-          f.exiting_ = d.nodes[f.exiting_].parent;
-          f.main_.pc = d.nodes[f.exiting_].exit;
-        }
-        break;
-      }
-      case Mode::Action:
-        enterTarget(f, f.transition_);
-        break;
-      default:
-        break;
-    }
-  }
+  void blockEnd(F& f) { FrameRules::blockEnd(f); }
 
   // Takes transition t of frame f, the top frame.
   template <class F>
   void fire(F& f, int t) {
-    const DefInfo& d = def(f);
-    const TransitionInfo& tr = d.transitions[t];
-    for (int i = 0; i < tr.resetCount; ++i) f.resetClock(d.resets[tr.firstReset + i]);
-    const int sourceDepth = d.nodes[tr.source].depth;
-    if (d.hasDuring)
-      for (int k = sourceDepth; k < d.maxDepth; ++k) f.during_[k] = Thread{};
-    for (int s = 0; s < d.deadlineSlots; ++s) f.deadlines_[s] = 0;
-    const int targetDepth = d.nodes[tr.target].depth;
-    f.enterDepth_ = f.mode_ == Mode::Stable ? targetDepth : std::min(f.enterDepth_, targetDepth);
-    f.mode_ = Mode::Exiting;
-    f.transition_ = t;
-    f.exiting_ = f.leaf_;
-    f.main_ = Thread{d.nodes[f.leaf_].exit, 0};
-    settle();
+    // A generated class has each transition compiled (fire_<t>): it runs the exit actions,
+    // the transition's action and the target's entry as straight-line code and stops where
+    // the rules below would stop (or hands over, at an instruction it does not compile); the
+    // rules then go on from the position it set.
+    if constexpr (!std::is_same_v<F, Behaviour>) {  // a generated class
+      if (!f.fireCompiled(t)) settle();
+      return;
+    } else {
+      FrameRules::beginFire(f, t);
+      f.main_ = Thread{def(f).nodes[f.leaf_].exit, 0};
+      settle();
+    }
   }
 
   // Runs one instruction that needs nobody else; false when it blocks (an assignment of a value
@@ -766,27 +861,8 @@ class MachineRunner final : public SyncPeer {
     return true;
   }
 
-  // A during thread whose next instruction is an End or a started wait needs no move.
   template <class F>
-  void normalizeDuring(F& f, int k) {
-    const DefInfo& d = def(f);
-    for (int guard = 0; guard < 1000; ++guard) {
-      Thread& t = f.during_[k];
-      if (t.pc == kNone) return;
-      const InstrInfo& in = d.code[t.pc];
-      if (in.op == Op::End) {
-        t = Thread{};
-        return;
-      }
-      if (in.op != Op::Wait || t.wait > 0) return;
-      std::int64_t n = f.amount(t.pc);
-      if (n > 0) {
-        t.wait = n;
-        return;
-      }
-      ++t.pc;
-    }
-  }
+  void normalizeDuring(F& f, int k) { FrameRules::normalizeDuring(f, k); }
 
   template <class F>
   bool duringMove(F& f, int k) {
