@@ -621,6 +621,14 @@ class MachineRunner final : public SyncPeer {
       failed_ = true;
       return;
     }
+    prepare(f, caller);
+    stack_[size_++] = &f;
+    settle();
+  }
+
+  // Frame f starts: at its initial junction, clocks at zero, variables reset; called by the
+  // current top frame (its main thread when caller < 0, else its during thread `caller`).
+  void prepare(Behaviour& f, int caller) {
     const DefInfo& d = f.info_;
     f.below_ = size_ > 0 ? stack_[size_ - 1] : nullptr;
     f.caller_ = caller;
@@ -637,10 +645,40 @@ class MachineRunner final : public SyncPeer {
     for (int c = 0; c < d.clockCount; ++c) f.clocks_[c] = 0;
     if (d.usesSinceEntry)
       for (int k = 0; k < d.maxDepth; ++k) f.entryClocks_[k] = 0;
-    stack_[size_++] = &f;
     asFrame(f, [](auto& b) { b.resetVariables(); });
-    settle();
   }
+
+  // Calls operation op (its parameters set by call()) from the top frame. The operation first
+  // takes its transitions between pseudo-states at once, before it is on the stack: they are moves
+  // of what would be the top frame, which the rules take next anyway (the frames below interrupt
+  // only an operation that cannot move), and most operations return within them. True when it
+  // has returned (the caller moves past the call); otherwise it is pushed as it stands and
+  // settled, and the rules go on with it on top. Bounded: a loop of junctions is pushed and
+  // reaches the caller's step count (a livelock report) as before.
+  bool callOperation(Behaviour& op, int caller) {
+    if (size_ == kMaxFrames) {
+      push(op, caller);  // reports the nesting
+      return false;
+    }
+    prepare(op, caller);
+    for (int n = 0; n < kCalledMoves; ++n) {
+      const int r = asFrame(op, [&](auto& g) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(g)>, Behaviour>) return 0;  // not a generated frame
+        else return g.mode_ == Mode::AtPseudo ? g.stepTransition(g.enterDepth_) : 0;
+      });
+      if (r == 0) break;
+      if (r == 2) {
+        if (op.mode_ == Mode::Terminating) return true;  // returned
+        break;  // handed over inside a block: the rules go on from there
+      }
+    }
+    stack_[size_++] = &op;
+    settle();
+    return false;
+  }
+  static constexpr int kCalledMoves = 64;
+
+
 
   template <class F>
   bool enabled(F& f, int t) {
@@ -792,7 +830,11 @@ class MachineRunner final : public SyncPeer {
           return false;
         }
         case Op::CallDefined:
-          if (Behaviour* op = f.call(f.main_.pc)) push(*op, -1);
+          if (Behaviour* op = f.call(f.main_.pc))
+            if (callOperation(*op, -1)) {
+              ++f.main_.pc;  // it returned at once
+              continue;
+            }
           return false;
         default:
           if (!execSilent(f, f.main_)) return false;
@@ -878,7 +920,11 @@ class MachineRunner final : public SyncPeer {
         normalizeDuring(f, k);
         return true;
       case Op::CallDefined:
-        if (Behaviour* op = f.call(t.pc)) push(*op, k);
+        if (Behaviour* op = f.call(t.pc))
+          if (callOperation(*op, k)) {
+            ++t.pc;  // it returned at once
+            normalizeDuring(f, k);
+          }
         return true;
       case Op::Wait:
       case Op::End:
