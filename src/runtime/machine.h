@@ -20,6 +20,16 @@ namespace robochart {
 
 inline constexpr int kNone = -1;
 
+// Generated classes compile their transitions (fire_<t>, stepTransition) and a called operation
+// makes its first moves before it is pushed. Building with ROBOCHART_INTERPRETED_RULES turns
+// both off: the runner's rules alone, one move per step — the reference the tests compare the
+// compiled code with.
+#ifdef ROBOCHART_INTERPRETED_RULES
+inline constexpr bool kCompiledRules = false;
+#else
+inline constexpr bool kCompiledRules = true;
+#endif
+
 enum class NodeKind : std::uint8_t { Initial, Junction, State, Final };
 enum class Trigger : std::uint8_t { None, Plain, Input, Output, Sync };
 enum class Op : std::uint8_t {
@@ -526,7 +536,7 @@ class MachineRunner final : public SyncPeer {
   // rules must settle it).
   template <class F>
   bool takeAndFire(F& f, int enteredDepth) {
-    if constexpr (!std::is_same_v<F, Behaviour>) {  // a generated class
+    if constexpr (kCompiledRules && !std::is_same_v<F, Behaviour>) {  // a generated class
       const int r = f.stepTransition(enteredDepth);
       if (r == 2) settle();
       return r != 0;
@@ -656,8 +666,8 @@ class MachineRunner final : public SyncPeer {
   // settled, and the rules go on with it on top. Bounded: a loop of junctions is pushed and
   // reaches the caller's step count (a livelock report) as before.
   bool callOperation(Behaviour& op, int caller) {
-    if (size_ == kMaxFrames) {
-      push(op, caller);  // reports the nesting
+    if (!kCompiledRules || size_ == kMaxFrames) {
+      push(op, caller);  // (reports a nesting too deep)
       return false;
     }
     prepare(op, caller);
@@ -718,7 +728,7 @@ class MachineRunner final : public SyncPeer {
     // the transition's action and the target's entry as straight-line code and stops where
     // the rules below would stop (or hands over, at an instruction it does not compile); the
     // rules then go on from the position it set.
-    if constexpr (!std::is_same_v<F, Behaviour>) {  // a generated class
+    if constexpr (kCompiledRules && !std::is_same_v<F, Behaviour>) {  // a generated class
       if (!f.fireCompiled(t)) settle();
       return;
     } else {

@@ -143,6 +143,29 @@ TEST(ExplorationRobot, RandomScriptsGiveTracesOfTheModel) {
   EXPECT_GT(conforming, 10);
 }
 
+// Two ways of running the same model: the compiled transitions (the default) and the runner's
+// interpreted rules alone (ROBOCHART_INTERPRETED_RULES, one move per step, every block through
+// settle). The module has one machine, so there is no interleaving to differ in: the traces,
+// exit statuses and reports must be the same for every script.
+TEST(ExplorationRobot, CompiledTransitionsDoWhatTheInterpretedRulesDo) {
+  const BuiltProject& compiled = explorationRobot();
+  const BuiltProject& interpreted =
+      builtExample("exploration-robot", "VCModule", kErSets, false, "-DROBOCHART_INTERPRETED_RULES");
+  ASSERT_TRUE(compiled.error.empty()) << compiled.error;
+  ASSERT_TRUE(interpreted.error.empty()) << interpreted.error;
+  std::mt19937 rng(11);
+  const std::vector<std::string> tokens = {"obstacle.left", "obstacle.right", "obstacle.no", "odometer.0", "odometer.2",
+                                           "odometer.1", "turn.1", "found", "cmd"};
+  for (int k = 0; k < 60; ++k) {
+    const std::string script = randomScript(rng, tokens, 20);
+    auto a = compiled.run("compiled", script, "--cycles 30");
+    auto b = interpreted.run("interpreted", script, "--cycles 30");
+    ASSERT_EQ(a.status, b.status) << "script:\n" << script << a.messages << "\n" << b.messages;
+    ASSERT_EQ(a.trace, b.trace) << "script:\n" << script;
+    ASSERT_EQ(a.messages, b.messages) << "script:\n" << script;
+  }
+}
+
 TEST(ObstacleAvoidance, RandomScriptsGiveTracesOfTheModel) {
   const BuiltProject& p = obstacleAvoidance();
   ASSERT_TRUE(p.error.empty()) << p.error;

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -112,11 +113,12 @@ class RemoveTestRoot : public ::testing::Environment {
 inline ::testing::Environment* const kRemoveTestRoot = ::testing::AddGlobalTestEnvironment(new RemoveTestRoot);
 
 // Generates and builds `module` of the model folder once per test binary run.
+// `variant`: extra compiler flags for the generated project (a second build of the same module).
 inline const BuiltProject& builtModel(const std::string& folder, const std::string& module,
                                       const std::vector<std::pair<std::string, std::string>>& sets,
-                                      bool exact = false) {
+                                      bool exact = false, const std::string& variant = "") {
   static std::map<std::string, std::unique_ptr<BuiltProject>> cache;
-  auto& slot = cache[folder + "/" + module + (exact ? "/exact" : "")];
+  auto& slot = cache[folder + "/" + module + (exact ? "/exact" : "") + "/" + variant];
   if (slot) return *slot;
   slot = std::make_unique<BuiltProject>();
   BuiltProject& b = *slot;
@@ -142,7 +144,8 @@ inline const BuiltProject& builtModel(const std::string& folder, const std::stri
     for (const auto& d : diags.all()) b.error += " " + d.message;
     return b;
   }
-  b.dir = testRoot() / (std::filesystem::path(folder).filename().string() + "-" + module + (exact ? "-exact" : ""));
+  b.dir = testRoot() / (std::filesystem::path(folder).filename().string() + "-" + module + (exact ? "-exact" : "") +
+                        (variant.empty() ? "" : "-variant" + std::to_string(std::hash<std::string>{}(variant) % 100000)));
   std::vector<std::string> written, kept, errors;
   if (!codegen::writeProject(generated, b.dir.string(), written, kept, errors)) {
     b.error = "cannot write the project";
@@ -150,7 +153,7 @@ inline const BuiltProject& builtModel(const std::string& folder, const std::stri
   }
   // Debug: the fastest build; the warnings are what a user's strict build would see.
   Shell configure = shell("cmake -S " + b.dir.string() + " -B " + (b.dir / "build").string() +
-                          " -DCMAKE_BUILD_TYPE=Debug \"-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror\"");
+                          " -DCMAKE_BUILD_TYPE=Debug \"-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror " + variant + "\"");
   if (configure.status != 0) {
     b.error = "cmake configure failed:\n" + configure.output;
     return b;
@@ -167,8 +170,8 @@ inline const BuiltProject& builtModel(const std::string& folder, const std::stri
 // The same for a module of an example of this project (examples/NAME).
 inline const BuiltProject& builtExample(const std::string& example, const std::string& module,
                                         const std::vector<std::pair<std::string, std::string>>& sets,
-                                        bool exact = false) {
-  return builtModel(std::string(RC_SOURCE_DIR) + "/examples/" + example, module, sets, exact);
+                                        bool exact = false, const std::string& variant = "") {
+  return builtModel(std::string(RC_SOURCE_DIR) + "/examples/" + example, module, sets, exact, variant);
 }
 
 }  // namespace rc::testing
