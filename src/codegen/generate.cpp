@@ -115,7 +115,19 @@ bool generateModule(const sema::Model& model, const ast::Decl& module, const Gen
   auto finiteInst = instantiate(model, finite, diags);
   InstantiationRequest concrete = finite;
   concrete.domain = DomainKind::Concrete;
-  auto concreteInst = instantiate(model, concrete, diags);
+  // The same sources read a second time: report only what the first reading did not.
+  DiagnosticEngine concreteDiags;
+  auto concreteInst = instantiate(model, concrete, concreteDiags);
+  for (const Diagnostic& d : concreteDiags.all()) {
+    const bool repeated = std::any_of(diags.all().begin(), diags.all().end(), [&](const Diagnostic& e) {
+      // (a `--set` value is a new buffer each time: compare where by the buffer's name)
+      const bool samePlace = e.range.file == d.range.file ||
+                             (e.range.valid() && d.range.valid() && model.sources &&
+                              model.sources->path(e.range.file) == model.sources->path(d.range.file));
+      return e.code == d.code && e.message == d.message && samePlace && e.range.begin == d.range.begin;
+    });
+    if (!repeated) diags.report(d);
+  }
   if (!finiteInst || !concreteInst || diags.hasErrors()) return false;
   auto structure = buildStructure(model, module, *finiteInst, true, diags);
   if (!structure) return false;

@@ -16,6 +16,14 @@ Mult(e1,e2,T) = if member(e1*e2,T) then e1*e2 else e1
 Div(e1,e2,T) = if member(e1/e2,T) then e1/e2 else e1
 Modulus(e1,e2,T) = if member(e1%e2,T) then e1%e2 else e1
 Neg(e1,T) = if member(-e1,T) then -e1 else e1
+-- Other names of RoboTool's CSP library that its instantiations.csp files use, by their meaning:
+-- the sequences over X of at most n elements, the set of pairs of a function on S, and the
+-- least (0 for an empty set) and greatest (at least 0) element of a set of numbers.
+LSeq(X,n) = if n <= 0 then {<>} else union({<>}, {<x>^s | x <- X, s <- LSeq(X,n-1)})
+funcToSet(f,S) = {(x, f(x)) | x <- S}
+calc_type_max(S) = setExtreme__(seq(S), 0, true)
+calc_type_min(S) = if empty(S) then 0 else setExtreme__(tail(seq(S)), head(seq(S)), false)
+setExtreme__(s,m,upper) = if null(s) then m else setExtreme__(tail(s), if (upper and head(s) > m) or (not upper and head(s) < m) then head(s) else m, upper)
 )";
 
 constexpr std::string_view kBuiltins[] = {"union", "inter",  "diff", "Union", "Inter", "member",

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <functional>
 #include <set>
+#include <tuple>
 
 #include "csp/evaluator.h"
 #include "csp/parser.h"
@@ -189,9 +190,15 @@ struct Instantiation::Impl {
       });
   }
 
+  // Passes on the CSP diagnostics since `mark`, each once: a definition that fails is met again
+  // by every definition that uses it.
   void forward(size_t mark, DiagnosticEngine& diags) {
-    for (size_t k = mark; k < cspDiags.all().size(); ++k) diags.report(cspDiags.all()[k]);
+    for (size_t k = mark; k < cspDiags.all().size(); ++k) {
+      const Diagnostic& d = cspDiags.all()[k];
+      if (forwarded.insert({d.code, d.message, d.range.file, d.range.begin}).second) diags.report(d);
+    }
   }
+  std::set<std::tuple<std::string, std::string, FileId, uint32_t>> forwarded;
   std::string lastCspMessage(size_t mark) const {
     if (cspDiags.all().size() > mark) return cspDiags.all().back().message;
     return "the CSP evaluation failed";
@@ -615,9 +622,24 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
     bounds.*(s.hi) = hi;
     boundOrigin[s.name] = from;
   };
+  // A bound given on the command line (level 5) replaces the CSP definition, which is then not
+  // evaluated at all: so `--set core_nat=…` is the way past an instantiations.csp that does not
+  // evaluate (RoboTool writes some that use its own library and the model's given types).
+  std::set<std::string> boundsSet;
+  for (const auto& [name, text] : request.sets)
+    for (const BoundSlot& s : kBoundSlots)
+      if (name == s.name) boundsSet.insert(name);
   for (const BoundSlot& s : kBoundSlots)
-    if (impl.scriptNames.count(s.name))
+    if (impl.scriptNames.count(s.name) && !boundsSet.count(s.name)) {
       if (auto v = cspValue(s.name)) setBound(s, *v, cspOrigin(s.name), {});
+      else {  // suggest the default (level 1) bound
+        const std::int64_t lo = s.lo ? bounds.*(s.lo) : 0, hi = bounds.*(s.hi);
+        const std::string range = "{" + std::string(lo < 0 ? " " : "") + std::to_string(lo) + ".." + std::to_string(hi) + "}";
+        diags.error("INST10", {}, std::string(s.name) + " (" + cspOrigin(s.name) +
+                                      ") does not evaluate; give the bound on the command line instead, e.g. --set '" +
+                                      s.name + "=" + range + "'");
+      }
+    }
 
   // Level 5 for bounds (the domain must exist before any constant is evaluated).
   struct SetItem {
@@ -635,7 +657,12 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
       impl.forward(m, diags);
     }
     if (!item.value) {
-      diags.error("INST4", {}, "--set " + name + "=" + text + ": the value is not a CSPM expression that evaluates");
+      // CSPM reads `{-` as the start of a block comment, an easy slip in a negative range.
+      std::string spaced = text;
+      for (size_t at = spaced.find("{-"); at != std::string::npos; at = spaced.find("{-", at + 3)) spaced.insert(at + 1, " ");
+      diags.error("INST4", {}, "--set " + name + "=" + text + ": the value is not a CSPM expression that evaluates" +
+                                   (spaced != text ? " (CSPM reads '{-' as the start of a comment: write '" + spaced + "')"
+                                                   : std::string()));
       continue;
     }
     bool isBound = false;
@@ -658,7 +685,8 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
   }
   // The bounds are final: give CSP the final ranges where no CSP source defined them.
   for (const BoundSlot& s : kBoundSlots)
-    if (!impl.scriptNames.count(s.name)) impl.csp->define(s.name, rangeSet(s.lo ? bounds.*(s.lo) : 0, bounds.*(s.hi)));
+    if (!impl.scriptNames.count(s.name) || boundsSet.count(s.name))
+      impl.csp->define(s.name, rangeSet(s.lo ? bounds.*(s.lo) : 0, bounds.*(s.hi)));
   // A given type `type T` whose carrier CSP defines (`nametype Pkg_T = {0,1}`, as the
   // AutonomousChemicalDetector tests do) has that many values; CSP sees them as 0, 1, ….
   for (const auto& f : model.files)
@@ -675,10 +703,39 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
     impl.description.push_back(std::string(s.name) + " = {" + std::to_string(s.lo ? bounds.*(s.lo) : 0) + ".." +
                                std::to_string(bounds.*(s.hi)) + "} from " + boundOrigin[s.name]);
 
-  // Constants, levels 2–3: a CSP definition under one of RoboTool's names.
+  // Constants: RoboTool's names for each, and the constants each --set item names.
   std::map<const ast::Decl*, std::vector<std::string>> names;
   for (const ast::VarDecl* c : impl.constants) names[c] = impl.cspNames(*c);
+  auto qualified = [&](const ast::Decl* d) {
+    auto it = model.qualifiedName.find(d);
+    return it != model.qualifiedName.end() ? it->second : d->name.text;
+  };
+  auto constantsNamed = [&](const std::string& name) {
+    std::vector<const ast::VarDecl*> matches;
+    for (const ast::VarDecl* c : impl.constants) {
+      const auto& ns = names[c];
+      if (std::find(ns.begin(), ns.end(), name) != ns.end()) matches.push_back(c);
+    }
+    if (matches.empty())
+      for (const ast::VarDecl* c : impl.constants)
+        if (qualified(c) == name) matches.push_back(c);
+    if (matches.empty())
+      for (const ast::VarDecl* c : impl.constants) {
+        std::string q = qualified(c);
+        if (q.size() > name.size() && q.compare(q.size() - name.size(), name.size(), name) == 0 &&
+            q.compare(q.size() - name.size() - 2, 2, "::") == 0)
+          matches.push_back(c);
+      }
+    return matches;
+  };
+  // As for bounds, a constant the command line sets is not evaluated from CSP.
+  std::set<const ast::Decl*> namedBySet;
+  for (const SetItem& item : sets)
+    if (auto m = constantsNamed(item.name); m.size() == 1) namedBySet.insert(m[0]);
+
+  // Constants, levels 2–3: a CSP definition under one of RoboTool's names.
   for (const ast::VarDecl* c : impl.constants) {
+    if (namedBySet.count(c)) continue;
     for (const std::string& n : names[c]) {
       if (!impl.scriptNames.count(n)) continue;
       auto v = cspValue(n);
@@ -695,26 +752,8 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
   }
   // Level 5 before level 4: a --set value must survive the with clauses.
   std::set<const ast::Decl*> setByCommandLine;
-  auto qualified = [&](const ast::Decl* d) {
-    auto it = model.qualifiedName.find(d);
-    return it != model.qualifiedName.end() ? it->second : d->name.text;
-  };
   for (const SetItem& item : sets) {
-    std::vector<const ast::VarDecl*> matches;
-    for (const ast::VarDecl* c : impl.constants) {
-      const auto& ns = names[c];
-      if (std::find(ns.begin(), ns.end(), item.name) != ns.end()) matches.push_back(c);
-    }
-    if (matches.empty())
-      for (const ast::VarDecl* c : impl.constants)
-        if (qualified(c) == item.name) matches.push_back(c);
-    if (matches.empty())
-      for (const ast::VarDecl* c : impl.constants) {
-        std::string q = qualified(c);
-        if (q.size() > item.name.size() && q.compare(q.size() - item.name.size(), item.name.size(), item.name) == 0 &&
-            q.compare(q.size() - item.name.size() - 2, 2, "::") == 0)
-          matches.push_back(c);
-      }
+    const std::vector<const ast::VarDecl*> matches = constantsNamed(item.name);
     if (matches.size() != 1) {
       diags.error("INST6", {}, "--set " + item.name + ": " +
                                    (matches.empty() ? std::string("no bound or constant has this name")

@@ -38,16 +38,24 @@ namespace fs = std::filesystem;
 // when one of them generates (take it off the list) or another module stops generating.
 const std::map<std::string, std::string>& knownUnsupported() {
   static const std::map<std::string, std::string> list = {
-      // Their instantiations.csp compute core_nat from RoboTool's own CSP library
-      // (calc_type_min, funcToSet in defs/core_defs.csp), which the instantiation does not load.
-      {"navigation-case-study/RoboChart Turtlebot::Turtlebot", "instantiations.csp uses RoboTool's core_defs"},
+      // With their bounds given (commandLineSets), what is left is the generator's coverage.
+      {"navigation-case-study/RoboChart Turtlebot::Turtlebot",
+       "functions whose result is a function (lambdas passed to mapSeq/foldSeq)"},
       {"laptop-refurbishing-case-study/RoboChart ScrewDetection::ScrewDetection",
-       "instantiations.csp uses RoboTool's core_defs"},
+       "constants of function type (IDEAL_LIGHTING), the toolkit's filter"},
       // Operations declared with `requires` and no nodes (CHTBA, NearestNeighbour): the
       // semantics gives a defined operation without an initial junction no meaning yet.
       {"rc2rs-examples/Harvester main::Harvester", "operation definitions without nodes"},
   };
   return list;
+}
+
+// The `--set` a user gives for a folder: the case studies' instantiations.csp define the bounds
+// in terms of themselves and of the models' given types (RoboTool writes them so; FDR cannot load
+// them either), and `generate` says to give the bounds on the command line instead.
+std::vector<std::pair<std::string, std::string>> commandLineSets(const std::string& folder) {
+  if (folder.find("case-study") == std::string::npos) return {};
+  return {{"core_nat", "{0..2}"}, {"core_int", "{ -2..2}"}, {"core_real", "{ -2..2}"}};
 }
 
 struct CorpusModule {
@@ -66,6 +74,7 @@ std::vector<std::string> inputTokens(const sema::Model& model, const ast::Decl& 
   semantics::InstantiationRequest request;
   request.timed = true;
   request.roots = {folder};
+  request.sets = commandLineSets(folder);
   auto inst = semantics::instantiate(model, request, diags);
   std::vector<std::string> out;
   if (!inst) return out;
@@ -148,6 +157,7 @@ class CorpusBuild {
       codegen::GenerateOptions options;
       options.types = codegen::TypeMode::Exact;
       options.roots = {m.folder};
+      options.sets = commandLineSets(m.folder);
       codegen::GeneratedProject generated;
       DiagnosticEngine diags;
       if (!codegen::generateModule(m.project->model, *m.module, options, generated, diags)) {
@@ -273,6 +283,7 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
     semantics::InstantiationRequest request;
     request.timed = true;
     request.roots = {m.folder};  // its instantiations.csp, as the generator read it
+    request.sets = commandLineSets(m.folder);
     auto inst = semantics::instantiate(m.project->model, request, diags);
     ASSERT_TRUE(inst) << m.key;
     semantics::SystemOptions options;

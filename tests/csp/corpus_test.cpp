@@ -43,7 +43,7 @@ TEST(CspCorpus, InstantiationsParseAndEvaluate) {
     SCOPED_TRACE(path.string());
     Loaded l(slurp(path));
     for (const auto& d : l.diags.all()) ADD_FAILURE() << renderText(l.sm, d);
-    size_t before = l.diags.all().size(), evaluated = 0, external = 0;
+    size_t before = l.diags.all().size(), evaluated = 0, external = 0, circular = 0;
     for (const Decl& d : l.script.decls) {
       if (d.hasParams || (d.kind != Decl::Kind::Definition && d.kind != Decl::Kind::Nametype)) continue;
       EXPECT_NE(d.kind, Decl::Kind::UnparsedProcess);
@@ -55,11 +55,15 @@ TEST(CspCorpus, InstantiationsParseAndEvaluate) {
       ASSERT_GT(l.diags.all().size(), n);
       const Diagnostic& diag = l.diags.all().back();
       if (definedOutside(l, diag)) ++external;
+      // The laptop study's timed file defines core_nat through LSeq(core_nat, 2): a defect of the
+      // file (FDR cannot load it either), reported as such; the user gives the bound with --set.
+      else if (diag.message == "the definition of 'core_nat' depends on itself") ++circular;
       else ADD_FAILURE() << d.name << ": " << renderText(l.sm, diag);
     }
     EXPECT_GT(evaluated, 0u);
     std::cout << path.string() << ": " << evaluated << " evaluated, " << external
-              << " need names defined outside the file, " << l.diags.all().size() - before << " diagnostics\n";
+              << " need names defined outside the file, " << circular << " depend on a circular core_nat, "
+              << l.diags.all().size() - before << " diagnostics\n";
   }
 }
 

@@ -163,6 +163,83 @@ TEST(Instantiation, NavigationCaseStudyInstantiations) {
   EXPECT_EQ(inst->bounds().natMin, 0);
 }
 
+// A bound or constant given with --set (level 5) replaces its instantiations.csp definition,
+// which is then not evaluated: the way past a file that does not evaluate. Without --set, the
+// failure is reported once, with the command line that gets past it.
+TEST(Instantiation, CommandLineReplacesACspDefinitionThatDoesNotEvaluate) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("rc_values_broken_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "instantiations.csp") << "nametype core_nat = {0..undefinedBound}\n"
+                                                "const_P_S_k = undefinedValue(1)\nconst_P_S_m = card(core_nat)\n";
+  const std::string rct = machineModel("const k : nat\nconst m : nat\n");
+  InstantiationRequest req;
+  req.roots = {dir.string()};
+  Fixture broken(rct, "", req);
+  const std::string errors = errorsOf(broken.diags);
+  EXPECT_NE(errors.find("core_nat ("), std::string::npos) << errors;
+  EXPECT_NE(errors.find("--set 'core_nat={0..2}'"), std::string::npos) << errors;
+  const auto once = [&](const std::string& text) {
+    const size_t at = errors.find(text);
+    return at != std::string::npos && errors.find(text, at + 1) == std::string::npos;
+  };
+  EXPECT_TRUE(once("'undefinedBound' is not defined")) << errors;
+  req.sets = {{"core_nat", "{0..4}"}, {"k", "3"}};
+  Fixture fixed(rct, "", req);
+  EXPECT_EQ(errorsOf(fixed.diags), "");
+  EXPECT_EQ(fixed.inst->bounds().natMax, 4);
+  EXPECT_EQ(fixed.constant("k"), "3");
+  EXPECT_EQ(fixed.constant("m"), "5");  // CSP sees the command line's core_nat
+  fs::remove_all(dir);
+}
+
+// Names of RoboTool's CSP library that its instantiations.csp files use, by hand-computed values.
+TEST(Instantiation, RoboToolLibraryNamesInCsp) {
+  std::string rct = machineModel("const a : nat\nconst b : nat\nconst c : nat\nconst d : nat\nconst e : nat\n");
+  std::string assertions =
+      "csp L csp-begin\nconst_P_S_a = calc_type_min({3,1,2})\nconst_P_S_b = calc_type_max({3,1,2})\n"
+      "const_P_S_c = card(LSeq({0,1},2))\nconst_P_S_d = card(funcToSet(\\ x @ x + 1, {0,1,2}))\n"
+      "const_P_S_e = calc_type_max({ -3, -1})\ncsp-end\n";
+  Fixture f(rct, assertions);
+  ASSERT_EQ(errorsOf(*f.project), "");
+  ASSERT_EQ(errorsOf(f.diags), "");
+  EXPECT_EQ(f.constant("a"), "1");
+  EXPECT_EQ(f.constant("b"), "3");
+  EXPECT_EQ(f.constant("c"), "7");  // <>, two of length 1, four of length 2
+  EXPECT_EQ(f.constant("d"), "3");
+  EXPECT_EQ(f.constant("e"), "0");  // RoboTool's maximum starts at 0
+}
+
+TEST(Instantiation, NegativeRangeWithoutASpaceGetsAHint) {
+  InstantiationRequest req;
+  req.sets = {{"core_int", "{-3..3}"}};
+  Fixture f(machineModel("const k : int\n"), "", req);
+  const std::string errors = errorsOf(f.diags);
+  EXPECT_NE(errors.find("write '{ -3..3}'"), std::string::npos) << errors;
+}
+
+// The case studies' timed instantiations.csp define the bounds through themselves and the models'
+// given types; with the bounds on the command line, the rest (constants of function type built
+// with funcToSet) evaluates.
+TEST(Instantiation, CaseStudiesTimedWithBoundsOnTheCommandLine) {
+  for (const std::string study : {"navigation-case-study", "laptop-refurbishing-case-study"}) {
+    std::string root = std::string(RC_CORPUS_DIR) + "/" + study + "/RoboChart";
+    if (!std::filesystem::exists(root)) GTEST_SKIP() << "corpus not found at " << root;
+    auto p = sema::checkPaths({root});
+    InstantiationRequest req;
+    req.roots = {root};
+    req.timed = true;
+    DiagnosticEngine without;
+    instantiate(p->model, req, without);
+    EXPECT_NE(errorsOf(without).find("INST10"), std::string::npos) << study;
+    req.sets = {{"core_nat", "{0..2}"}, {"core_int", "{ -2..2}"}, {"core_real", "{ -2..2}"}};
+    DiagnosticEngine with;
+    auto inst = instantiate(p->model, req, with);
+    ASSERT_NE(inst, nullptr);
+    EXPECT_EQ(errorsOf(with), "") << study;
+  }
+}
+
 // Every robochart-tests project with each of its assertion files, timed and untimed.
 TEST(Instantiation, CorpusAssertionFilesInstantiateWithoutErrors) {
   namespace fs = std::filesystem;
