@@ -537,15 +537,16 @@ class MachineRunner final : public SyncPeer {
   template <class F>
   bool takeAndFire(F& f, int enteredDepth) {
     if constexpr (kCompiledRules && !std::is_same_v<F, Behaviour>) {  // a generated class
-      const int r = f.stepTransition(enteredDepth);
-      if (r == 2) settle();
-      return r != 0;
-    } else {
-      const int t = takeTransition(f, enteredDepth);
-      if (t == kNone) return false;
-      fire(f, t);
-      return true;
+      if (exchanging_ == 0) {
+        const int r = f.stepTransition(enteredDepth);
+        if (r == 2) settle();
+        return r != 0;
+      }
     }
+    const int t = takeTransition(f, enteredDepth);
+    if (t == kNone) return false;
+    fire(f, t);
+    return true;
   }
 
   template <class F>
@@ -666,7 +667,7 @@ class MachineRunner final : public SyncPeer {
   // settled, and the rules go on with it on top. Bounded: a loop of junctions is pushed and
   // reaches the caller's step count (a livelock report) as before.
   bool callOperation(Behaviour& op, int caller) {
-    if (!kCompiledRules || size_ == kMaxFrames) {
+    if (!kCompiledRules || exchanging_ > 0 || size_ == kMaxFrames) {
       push(op, caller);  // (reports a nesting too deep)
       return false;
     }
@@ -729,13 +730,14 @@ class MachineRunner final : public SyncPeer {
     // the rules below would stop (or hands over, at an instruction it does not compile); the
     // rules then go on from the position it set.
     if constexpr (kCompiledRules && !std::is_same_v<F, Behaviour>) {  // a generated class
-      if (!f.fireCompiled(t)) settle();
-      return;
-    } else {
-      FrameRules::beginFire(f, t);
-      f.main_ = Thread{def(f).nodes[f.leaf_].exit, 0};
-      settle();
+      if (exchanging_ == 0) {
+        if (!f.fireCompiled(t)) settle();
+        return;
+      }
     }
+    FrameRules::beginFire(f, t);
+    f.main_ = Thread{def(f).nodes[f.leaf_].exit, 0};
+    settle();
   }
 
   // Runs one instruction that needs nobody else; false when it blocks (an assignment of a value
@@ -854,8 +856,15 @@ class MachineRunner final : public SyncPeer {
     return true;
   }
 
+  // A peer completes a synchronous communication with this machine, from inside its own move.
+  // While it does, this machine moves by the interpreted rules only (`exchanging_`): they stop
+  // at the next communication, where compiled code would try it at once — and a communication
+  // back to the peer, which is in the middle of its move, must wait for that move to end.
   bool syncMove(int conn, void* value, bool input, bool commit) {
-    return onTop([&](auto& f) { return syncMoveOf(f, conn, value, input, commit); });
+    ++exchanging_;
+    const bool moved = onTop([&](auto& f) { return syncMoveOf(f, conn, value, input, commit); });
+    --exchanging_;
+    return moved;
   }
 
   template <class F>
@@ -952,6 +961,7 @@ class MachineRunner final : public SyncPeer {
   Behaviour* stack_[kMaxFrames] = {};
   int size_ = 0;
   bool failed_ = false;
+  int exchanging_ = 0;  // inside syncMove (a peer's move)
 };
 
 }  // namespace robochart

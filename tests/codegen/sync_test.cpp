@@ -127,5 +127,77 @@ TEST(SyncConnections, RandomScriptsGiveTracesOfTheModel) {
   }
 }
 
+// A synchronous exchange whose receiver answers at once: A's during action sends `ping ! 1`,
+// B takes it and its entry offers `pong` back, which A's transition t1 takes (interrupting the
+// rest of the during action, `seen ! 7`). B must not answer from inside the exchange, while A is
+// still in the middle of its during action's move: A would take t1 there, and its during thread
+// would then go on from a position that no longer exists.
+const char* kAnswerAtOnce = R"(package R
+interface Ev {
+	event go
+	event seen : nat
+}
+interface Inner {
+	event ping : nat
+	event pong : nat
+}
+robotic platform P { uses Ev }
+stm A {
+	uses Ev
+	uses Inner
+	var x : nat
+	initial i0
+	state Idle { }
+	state S0 { during ping ! 1 ; seen ! 7 }
+	state S1 { }
+	transition t0 { from i0 to Idle }
+	transition tg { from Idle to S0 trigger go }
+	transition t1 { from S0 to S1 trigger pong ? x action seen ! x }
+}
+stm B {
+	uses Inner
+	var v : nat
+	initial i0
+	state W { }
+	state R { entry pong ! (v + 1) }
+	transition t0 { from i0 to W }
+	transition t1 { from W to R trigger ping ? v }
+	transition t2 { from R to W }
+}
+controller C {
+	uses Ev
+	sref a = A
+	sref b = B
+	connection C on go to a on go
+	connection a on seen to C on seen
+	connection a on ping to b on ping
+	connection b on pong to a on pong
+}
+module M {
+	rref p = P
+	cref c = C
+	connection p on go to c on go ( _async )
+	connection c on seen to p on seen ( _async )
+}
+)";
+
+TEST(SyncConnections, AReceiverAnswersOnlyAfterTheExchange) {
+  static const std::string folder = [] {
+    auto dir = testRoot() / "answer-at-once-model";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "answer.rct") << kAnswerAtOnce;
+    return dir.string();
+  }();
+  for (const std::string variant : {"", "-DROBOCHART_INTERPRETED_RULES"}) {
+    const BuiltProject& p = builtModel(folder, "M", {}, false, variant);
+    ASSERT_TRUE(p.error.empty()) << p.error;
+    auto r = p.run("steps", "\ngo\n\n");
+    EXPECT_EQ(r.status, 0) << r.messages;
+    const std::vector<std::string> expected = {"tock", "R::M::go.in", "R::M::seen.out.2", "tock", "tock"};
+    EXPECT_EQ(r.trace, expected) << variant;
+    EXPECT_EQ(replayTrace(p.project->model, *p.module, p.sets, r.trace), "") << variant;
+  }
+}
+
 }  // namespace
 }  // namespace rc::testing
