@@ -543,6 +543,11 @@ class MachineRunner final : public SyncPeer {
         return r != 0;
       }
     }
+    return takeAndFireInterpreted(f, enteredDepth);
+  }
+  // (out of line: the compiled path above stays small enough to inline)
+  template <class F>
+  [[gnu::noinline]] bool takeAndFireInterpreted(F& f, int enteredDepth) {
     const int t = takeTransition(f, enteredDepth);
     if (t == kNone) return false;
     fire(f, t);
@@ -735,6 +740,10 @@ class MachineRunner final : public SyncPeer {
         return;
       }
     }
+    fireInterpreted(f, t);
+  }
+  template <class F>
+  [[gnu::noinline]] void fireInterpreted(F& f, int t) {
     FrameRules::beginFire(f, t);
     f.main_ = Thread{def(f).nodes[f.leaf_].exit, 0};
     settle();
