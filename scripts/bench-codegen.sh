@@ -24,7 +24,7 @@ if ! "$build/bench/bench_codegen" --benchmark_format=json --benchmark_min_time=0
   exit 1
 fi
 python3 - "$out" "$build" "$agreement" <<'PY'
-import json, os, resource, shlex, subprocess, sys, tempfile
+import json, os, re, resource, shlex, shutil, subprocess, sys, tempfile
 
 data = json.load(open(sys.argv[1]))
 build = sys.argv[2]
@@ -95,6 +95,25 @@ gen_switch = ns["generated"] / ns["switch"]
 boost_gen = ns["statechart"] / ns["generated"]
 print(f"  generated/switch = {gen_switch:.2f}   (aim <= 1.5: {'met' if gen_switch <= 1.5 else 'not met'})")
 print(f"  statechart/generated = {boost_gen:.2f}   (aim >= 10: {'met' if boost_gen >= 10 else 'not met'})")
+# Instructions per cycle, independent of the machine's load: callgrind counts only inside the
+# variant's run function of its size program (when valgrind is installed).
+if shutil.which("valgrind"):
+    counts = {}
+    for v in variants:
+        program = os.path.join(build, "bench", f"bench_codegen_size_{v}")
+        run = "run" + v[0].upper() + v[1:]
+        with tempfile.TemporaryDirectory() as tmp:
+            done = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={tmp}/out",
+                                   f"--toggle-collect=rc::bench::{run}*", program], capture_output=True, text=True)
+        found = re.search(r"refs:\s+([\d,]+)", done.stderr)
+        if found:
+            counts[v] = int(found.group(1).replace(",", "")) / cycles
+    if len(counts) == len(variants):
+        print("  instructions per cycle (callgrind): " +
+              ", ".join(f"{v} {counts[v]:.0f}" for v in variants) +
+              f"; generated/switch = {counts['generated'] / counts['switch']:.2f}")
+else:
+    print("  (instructions per cycle: install valgrind for the callgrind count)")
 if len(checksums) != 1:
     print(f"  the size programs disagree: {sorted(checksums)}")
     sys.exit(1)
