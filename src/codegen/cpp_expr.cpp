@@ -339,9 +339,27 @@ std::string call(DefScope& s, const Expr& e) {
   if (auto file = s.model.fileOf.find(fn); file != s.model.fileOf.end() && s.model.isBuiltin(file->second))
     return toolkitCall(s, *fn, e);
   if (fn->params.size() + 1 != e.ops.size()) return unsupported(s, e.range, "this call's arguments");
-  if (cppType(s.model, s.model.typeOf(*fn), s.exact).empty()) return unsupported(s, e.range, "this function's result type");
+  // A function whose types have no C++ form is reported once, where it is first called (its
+  // other calls would only repeat it: the navigation study calls mapSeq two dozen times).
+  auto unsupportedFunction = [&](const std::string& why) {
+    const std::string what = "the function '" + fn->name.text + "' (" + why + ")";
+    const std::string message = "code generation does not support " + what + " yet";
+    for (const Diagnostic& d : s.diags.all())
+      if (d.code == "GEN1" && d.message == message) {
+        s.ok = false;
+        return std::string("0");
+      }
+    return unsupported(s, e.range, what);
+  };
+  auto typeText = [&](const sema::Type* t) {
+    const std::string text = sema::typeToString(t);
+    return text.find('?') != std::string::npos ? text + ", with a type parameter" : text;
+  };
+  if (cppType(s.model, s.model.typeOf(*fn), s.exact).empty())
+    return unsupportedFunction("its result type " + typeText(s.model.typeOf(*fn)));
   for (const auto& p : fn->params)
-    if (cppType(s.model, s.model.typeOf(*p), s.exact).empty()) return unsupported(s, e.range, "this function's parameter types");
+    if (cppType(s.model, s.model.typeOf(*p), s.exact).empty())
+      return unsupportedFunction("its parameter " + p->name.text + " : " + typeText(s.model.typeOf(*p)));
   s.functions.insert(fn);
   std::string out = "fn::" + identifier(fn->name.text) + "(";
   for (std::size_t i = 0; i < fn->params.size(); ++i) {

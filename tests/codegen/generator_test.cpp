@@ -96,6 +96,23 @@ TEST(Generator, ReportsUnsupportedConstructsWithTheirPlace) {
   EXPECT_EQ(lc.line, 7u);  // the `var` line
 }
 
+// A function the generator cannot write is reported once, at its first call, by name and type.
+TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
+  std::string text = kSmall;
+  text.replace(text.find("function f(n : nat) : nat { }"), 29,
+               "function f(n : nat) : nat { }\nfunction firstOf(s : Seq(?X)) : ?X { }");
+  text.replace(text.find("entry x = f(x) + 1"), 18, "entry x = firstOf(<x>) ; x = firstOf(<1>) ; x = firstOf(<2>)");
+  auto g = generate(text);
+  EXPECT_FALSE(g->ok);
+  int reports = 0;
+  for (const Diagnostic& d : g->diags.all())
+    if (d.code == "GEN1") {
+      ++reports;
+      EXPECT_NE(d.message.find("'firstOf' (its result type ?X, with a type parameter)"), std::string::npos) << d.message;
+    }
+  EXPECT_EQ(reports, 1);
+}
+
 TEST(Generator, ExactTypesUseTheCheckersSaturatingArithmetic) {
   codegen::GenerateOptions options;
   options.types = codegen::TypeMode::Exact;
