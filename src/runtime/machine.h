@@ -399,25 +399,23 @@ class MachineRunner final : public SyncPeer {
   // stop there (a timelock of the model), which real time cannot do.
   bool canTock() {
     bool ok = true;
-    if (size_ == 1) {
-      auto& f = instance_.machine;
-      for (int s = 0; s < def(f).deadlineSlots; ++s)
-        if (f.deadlines_[s] == 1) {
-          reporter_.report(name_, "missed deadline", where(f));
-          f.deadlines_[s] = 0;
-          ok = false;
-        }
-      return canTockAtTop(f, ok);
+    if (size_ == 1) {  // no operation running
+      expireDeadlines(instance_.machine, ok);
+      return canTockAtTop(instance_.machine, ok);
     }
-    forEachFrame([&](auto& f) {
-      for (int s = 0; s < def(f).deadlineSlots; ++s)
-        if (f.deadlines_[s] == 1) {
-          reporter_.report(name_, "missed deadline", where(f));
-          f.deadlines_[s] = 0;
-          ok = false;
-        }
-    });
+    forEachFrame([&](auto& f) { expireDeadlines(f, ok); });
     return onTop([&](auto& f) { return canTockAtTop(f, ok); });
+  }
+
+  // A statement deadline of frame f that ends now is reported once (ok becomes false).
+  template <class F>
+  void expireDeadlines(F& f, bool& ok) {
+    for (int s = 0; s < def(f).deadlineSlots; ++s)
+      if (f.deadlines_[s] == 1) {
+        reporter_.report(name_, "missed deadline", where(f));
+        f.deadlines_[s] = 0;
+        ok = false;
+      }
   }
 
   // One time unit passes: clocks, deadlines and waits advance.

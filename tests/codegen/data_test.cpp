@@ -77,12 +77,7 @@ module M {
 const std::vector<std::pair<std::string, std::string>> kSets = {{"core_nat", "{0..4}"}};
 
 const BuiltProject& dataModel(bool exact) {
-  static const std::string folder = [] {
-    auto dir = testRoot() / "data-model";
-    std::filesystem::create_directories(dir);
-    std::ofstream(dir / "data.rct") << kData;
-    return dir.string();
-  }();
+  static const std::string folder = modelFolder("data", kData);
   return builtModel(folder, "M", kSets, exact);
 }
 

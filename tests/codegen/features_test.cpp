@@ -120,12 +120,7 @@ module M {
 const std::vector<std::pair<std::string, std::string>> kSets = {{"core_nat", "{0..4}"}};
 
 const BuiltProject& features(bool exact = false) {
-  static const std::string folder = [] {
-    auto dir = testRoot() / "features-model";
-    std::filesystem::create_directories(dir);
-    std::ofstream(dir / "features.rct") << kFeatures;
-    return dir.string();
-  }();
+  static const std::string folder = modelFolder("features", kFeatures);
   return builtModel(folder, "M", kSets, exact);
 }
 

@@ -113,6 +113,14 @@ class RemoveTestRoot : public ::testing::Environment {
 inline ::testing::Environment* const kRemoveTestRoot = ::testing::AddGlobalTestEnvironment(new RemoveTestRoot);
 
 // Generates and builds `module` of the model folder once per test binary run.
+// A model folder under the test root holding one file `name.rct` with `text` (written once).
+inline std::string modelFolder(const std::string& name, const std::string& text) {
+  auto dir = testRoot() / (name + "-model");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / (name + ".rct")) << text;
+  return dir.string();
+}
+
 // `variant`: extra compiler flags for the generated project (a second build of the same module).
 inline const BuiltProject& builtModel(const std::string& folder, const std::string& module,
                                       const std::vector<std::pair<std::string, std::string>>& sets,

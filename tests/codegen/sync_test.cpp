@@ -88,12 +88,7 @@ module M {
 const std::vector<std::pair<std::string, std::string>> kSets = {{"core_nat", "{0..6}"}};
 
 const BuiltProject& syncModule() {
-  static const std::string folder = [] {
-    auto dir = testRoot() / "sync-model";
-    std::filesystem::create_directories(dir);
-    std::ofstream(dir / "sync.rct") << kSync;
-    return dir.string();
-  }();
+  static const std::string folder = modelFolder("sync", kSync);
   return builtModel(folder, "M", kSets);
 }
 
@@ -182,12 +177,7 @@ module M {
 )";
 
 TEST(SyncConnections, AReceiverAnswersOnlyAfterTheExchange) {
-  static const std::string folder = [] {
-    auto dir = testRoot() / "answer-at-once-model";
-    std::filesystem::create_directories(dir);
-    std::ofstream(dir / "answer.rct") << kAnswerAtOnce;
-    return dir.string();
-  }();
+  static const std::string folder = modelFolder("answer-at-once", kAnswerAtOnce);
   for (const std::string variant : {"", "-DROBOCHART_INTERPRETED_RULES"}) {
     const BuiltProject& p = builtModel(folder, "M", {}, false, variant);
     ASSERT_TRUE(p.error.empty()) << p.error;
