@@ -521,9 +521,10 @@ class DefEmitter {
   // declaration order; the first that is enabled and whose trigger's communication happens is
   // returned (its communication done), -1 when none.
   std::string takeTransition() {
-    std::string cases;
+    std::string cases, stepCases;
     for (std::size_t n = 0; n < def_.nodes.size(); ++n) {
-      std::string body;
+      const Node& node = def_.nodes[n];
+      std::string body, stepBody;
       for (int m = static_cast<int>(n); m >= 0; m = def_.nodes[m].parent) {
         // An ancestor counts when it has been entered (always, in a stable state).
         const std::string entered = m == static_cast<int>(n) ? "" : str(def_.nodes[m].depth) + " < enteredDepth && ";
@@ -532,26 +533,25 @@ class DefEmitter {
           std::string take = enabledExpr(t);
           if (tr.trigger != TriggerKind::None)
             take = (take == "true" ? "" : take + " && ") + (triggerCode_.count(t) ? "trigger_" + str(t) + "()" : "true");
-          body += "        if (" + entered + take + ") return " + str(t) + ";  // " +
-                  (tr.decl ? tr.decl->name.text : std::string("?")) + "\n";
+          const std::string test = "        if (" + entered + take + ") return ";
+          const std::string name = tr.decl ? tr.decl->name.text : std::string("?");
+          body += test + str(t) + ";  // " + name + "\n";
+          stepBody += test + "fire_" + str(t) + "() ? 1 : 2;  // " + name + "\n";
         }
       }
-      if (body.empty()) continue;
-      cases += "      case " + str(static_cast<int>(n)) + ":  // " + def_.nodes[n].path + "\n" + body + "        return -1;\n";
+      // stepTransition's "nothing fired": 3 where a during thread of the leaf or an ancestor may
+      // move (the runner tries those next), 0 where none can (a pseudo-state's ancestors do not run
+      // their during actions then).
+      const bool pseudo = node.kind == NodeKind::Junction || node.kind == NodeKind::Initial;
+      const bool during = !pseudo && duringMask(def_, node) != 0;
+      const std::string label = "      case " + str(static_cast<int>(n)) + ":  // " + node.path + "\n";
+      if (!body.empty()) cases += label + body + "        return -1;\n";
+      if (!stepBody.empty() || during) stepCases += label + stepBody + (during ? "        return 3;\n" : "        return 0;\n");
     }
-    // stepTransition: the same scan, firing what it takes (fire_<t>) in the same switch.
-    std::string stepCases = cases;
-    for (std::size_t t = 0; t < def_.transitions.size(); ++t) {
-      const std::string from = ") return " + str(static_cast<int>(t)) + ";  //";
-      const std::string to = ") return fire_" + str(static_cast<int>(t)) + "() ? 1 : 2;  //";
-      for (std::size_t at = stepCases.find(from); at != std::string::npos; at = stepCases.find(from, at + to.size()))
-        stepCases.replace(at, from.size(), to);
-    }
-    const std::string none = "        return -1;\n";
-    for (std::size_t at = stepCases.find(none); at != std::string::npos; at = stepCases.find(none, at))
-      stepCases.replace(at, none.size(), "        return 0;\n");
     return "  int takeTransition([[maybe_unused]] int leaf, [[maybe_unused]] int enteredDepth) {\n    switch (leaf) {\n" + cases +
            "      default: break;\n    }\n    return -1;\n  }\n" +
+           "  // takeTransition at leaf_ firing what it takes (fire_<t>): 0 nothing fired, 1 fired and settled,\n"
+           "  // 2 fired and the rules settle it, 3 nothing fired but a during thread may move.\n"
            "  int stepTransition([[maybe_unused]] int enteredDepth) {\n    switch (leaf_) {\n" + stepCases +
            "      default: break;\n    }\n    return 0;\n  }\n";
   }

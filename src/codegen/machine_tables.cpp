@@ -56,6 +56,17 @@ std::string str(int n) { return std::to_string(n); }
 
 }  // namespace
 
+// NodeInfo::duringMask: the depths at which the node or an ancestor has a during action (the
+// during threads that can run while the node is the leaf); depth 63 and deeper share bit 63.
+std::uint64_t duringMask(const MachineDef& def, const Node& leaf) {
+  std::uint64_t mask = 0;
+  for (const Node* n = &leaf;; n = &def.nodes[static_cast<std::size_t>(n->parent)]) {
+    if (n->during >= 0) mask |= std::uint64_t{1} << std::min(n->depth, 63);
+    if (n->parent < 0) break;
+  }
+  return mask;
+}
+
 void emitDefTables(const MachineDef& def, const std::string& cls, const std::vector<int>& sync, std::string& out) {
   std::vector<int> outgoing, resets;
   out += "inline constexpr robochart::NodeInfo kNodes_" + cls + "[] = {\n";
@@ -65,9 +76,9 @@ void emitDefTables(const MachineDef& def, const std::string& cls, const std::vec
     out += "    {" + std::string(nodeKind(n.kind)) + ", " + str(n.parent) + ", " + str(n.depth) + ", " +
            str(n.kind == NodeKind::State && !n.children.empty() ? n.initial : -1) + ", " + str(n.entry) + ", " +
            str(n.during) + ", " + str(n.exit) + ", " + str(first) + ", " + str(static_cast<int>(n.outgoing.size())) +
-           ", " + stringLiteral(n.path) + "},\n";
+           ", " + stringLiteral(n.path) + ", " + std::to_string(duringMask(def, n)) + "ull},\n";
   }
-  if (def.nodes.empty()) out += "    {robochart::NodeKind::Initial, -1, 0, -1, -1, -1, -1, 0, 0, \"\"},\n";
+  if (def.nodes.empty()) out += "    {robochart::NodeKind::Initial, -1, 0, -1, -1, -1, -1, 0, 0, \"\", 0},\n";
   out += "};\n";
   out += "inline constexpr robochart::TransitionInfo kTransitions_" + cls + "[] = {\n";
   for (const Transition& t : def.transitions) {

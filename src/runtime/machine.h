@@ -45,7 +45,27 @@ struct NodeInfo {
   int entry, during, exit;  // first instruction of each action, kNone when absent
   int firstOutgoing, outgoingCount;  // range in DefInfo::outgoing
   const char* path;    // "Searching::Exploring", for messages
+  // Bit k: the node's ancestor (or itself) at depth k has a during action, so only those
+  // during threads can run while the node is the leaf (all bits from depth 63 on).
+  std::uint64_t duringMask;
 };
+
+// Calls use(k) for each during thread that can run while `node` is the leaf, innermost last;
+// stops at the first call that returns true (and returns true).
+template <class Use>
+inline bool anyDuring(const NodeInfo& node, int maxDepth, Use use) {
+  for (std::uint64_t m = node.duringMask; m != 0; m &= m - 1) {
+    const int k = __builtin_ctzll(m);
+    if (k == 63) {  // (nesting this deep: every thread from depth 63 on)
+      for (int j = 63; j < maxDepth; ++j)
+        if (use(j)) return true;
+      return false;
+    }
+    if (k >= maxDepth) return false;
+    if (use(k)) return true;
+  }
+  return false;
+}
 
 struct TransitionInfo {
   int source, target;
@@ -370,7 +390,7 @@ class MachineRunner final : public SyncPeer {
   // Makes the first move possible now (innermost source first, transitions in declaration
   // order, then during actions; see docs/codegen-library.md) and settles; false when the
   // machine can do nothing more without new input or time passing.
-  bool step() {
+  [[gnu::always_inline]] bool step() {
     if (failed_) return false;
     if (size_ == 1) return stepFrame(instance_.machine);  // no operation running: nothing to interrupt
     if (onTop([&](auto& f) { return stepFrame(f); })) return true;
@@ -495,17 +515,15 @@ class MachineRunner final : public SyncPeer {
   }
 
   template <class F>
-  bool stepFrame(F& f) {
+  [[gnu::always_inline]] bool stepFrame(F& f) {
     const DefInfo& d = def(f);
     switch (f.mode_) {
       case Mode::AtPseudo:
         return takeAndFire(f, f.enterDepth_);
       case Mode::Stable: {
-        if (takeAndFire(f, kAllDepths)) return true;
-        if (d.hasDuring)
-          for (int k = 0; k < d.maxDepth; ++k)
-            if (duringMove(f, k)) return true;
-        return false;
+        const int r = stepStable(f);
+        if (r == 1) return true;
+        return r == 3 && anyDuring(d.nodes[f.leaf_], d.maxDepth, [&](int k) { return duringMove(f, k); });
       }
       case Mode::Entering:
       case Mode::Exiting:
@@ -533,15 +551,29 @@ class MachineRunner final : public SyncPeer {
   // does both in one switch (stepTransition: 0 nothing, 1 fired and settled, 2 fired and the
   // rules must settle it).
   template <class F>
-  bool takeAndFire(F& f, int enteredDepth) {
+  [[gnu::always_inline]] bool takeAndFire(F& f, int enteredDepth) {
     if constexpr (kCompiledRules && !std::is_same_v<F, Behaviour>) {  // a generated class
       if (exchanging_ == 0) {
         const int r = f.stepTransition(enteredDepth);
         if (r == 2) settle();
-        return r != 0;
+        return r == 1 || r == 2;
       }
     }
     return takeAndFireInterpreted(f, enteredDepth);
+  }
+  // A stable frame takes its first transition: 1 when one fired, 0 when none did and no during
+  // thread can move, 3 when none did and one may (the generated stepTransition knows per leaf).
+  template <class F>
+  [[gnu::always_inline]] int stepStable(F& f) {
+    if constexpr (kCompiledRules && !std::is_same_v<F, Behaviour>) {  // a generated class
+      if (exchanging_ == 0) {
+        const int r = f.stepTransition(kAllDepths);
+        if (r == 2) settle();
+        return r == 2 ? 1 : r;
+      }
+    }
+    if (takeAndFireInterpreted(f, kAllDepths)) return 1;
+    return def(f).hasDuring ? 3 : 0;
   }
   // (out of line: the compiled path above stays small enough to inline)
   template <class F>
@@ -568,13 +600,13 @@ class MachineRunner final : public SyncPeer {
         return false;
       }
       case Mode::Stable: {
-        if (d.hasDuring)
-          for (int k = 0; k < d.maxDepth; ++k) {
-            const Thread& t = f.during_[k];
-            if (t.pc == kNone) continue;
-            Op op = d.code[t.pc].op;
-            if (op == Op::CallUndefined || (op == Op::Wait && t.wait == 0)) return false;
-          }
+        if (d.hasDuring && anyDuring(d.nodes[f.leaf_], d.maxDepth, [&](int k) {
+              const Thread& t = f.during_[k];
+              if (t.pc == kNone) return false;
+              Op op = d.code[t.pc].op;
+              return op == Op::CallUndefined || (op == Op::Wait && t.wait == 0);
+            }))
+          return false;
         if (!d.usesSinceEntry || f.transitionDeadlineReported_) return ok;
         for (int n = f.leaf_; n != kNone; n = d.nodes[n].parent) {
           const NodeInfo& node = d.nodes[n];
@@ -806,8 +838,7 @@ class MachineRunner final : public SyncPeer {
       ++steps;
       switch (f.mode_) {
         case Mode::Stable:
-          if (d.hasDuring)
-            for (int k = 0; k < d.maxDepth; ++k) normalizeDuring(f, k);
+          if (d.hasDuring) anyDuring(d.nodes[f.leaf_], d.maxDepth, [&](int k) { normalizeDuring(f, k); return false; });
           return false;
         case Mode::AtPseudo:
         case Mode::Done:

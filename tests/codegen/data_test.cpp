@@ -144,6 +144,17 @@ TEST_P(Data, ScriptValuesOutsideTheTypeAreRefused) {
   }
 }
 
+// Sequences, sets, records and function values live in fixed arrays: no heap use while the
+// module runs (operator new counted; programs/heap_probe_main.cpp).
+TEST_P(Data, UsesNoHeapAfterStartUp) {
+  const BuiltProject& p = dataModel(GetParam());
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  std::mt19937 rng(GetParam() ? 22 : 21);
+  const std::vector<std::string> tokens = {"pair.(1, 0)", "pair.(0, 2)", "seqIn.<>", "seqIn.<3>", "seqIn.<1, 0>"};
+  const std::string out = heapProbe(p, randomScript(rng, tokens, 200), 200);
+  EXPECT_EQ(out.rfind("allocations: 0 in ", 0), 0u) << out;
+}
+
 INSTANTIATE_TEST_SUITE_P(Modes, Data, ::testing::Values(false, true),
                          [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "Exact" : "Native"; });
 

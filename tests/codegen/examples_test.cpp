@@ -207,5 +207,19 @@ TEST(ExplorationRobot, ConformAcceptsNativeTracesWithRealReadings) {
   EXPECT_NE(rejected.output.find("'tock' is not allowed"), std::string::npos) << rejected.output;
 }
 
+// No heap use after start-up (docs/codegen-library.md): 300 cycles of random input, with the
+// trace recorded, operation calls (ChangeDirection), deadlines and clocks; operator new counted
+// while the module runs.
+TEST(ExplorationRobot, UsesNoHeapAfterStartUp) {
+  const BuiltProject& p = explorationRobot();
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  std::mt19937 rng(5);
+  const std::vector<std::string> tokens = {"obstacle.left", "obstacle.right", "odometer.0", "odometer.3",
+                                           "odometer.1", "turn.1", "found"};
+  const std::string out = heapProbe(p, randomScript(rng, tokens, 300), 300);
+  EXPECT_EQ(out.rfind("allocations: 0 in ", 0), 0u) << out;
+  EXPECT_NE(out.find(" in 300 cycles"), std::string::npos) << out;  // no early stop: the run was long
+}
+
 }  // namespace
 }  // namespace rc::testing

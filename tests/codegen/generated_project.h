@@ -175,6 +175,28 @@ inline const BuiltProject& builtModel(const std::string& folder, const std::stri
   return b;
 }
 
+// The project's control loop with heap allocations counted while the module runs (Sense left
+// out: tests/codegen/programs/heap_probe_main.cpp), on `script` for `cycles` cycles; its output line
+// ("allocations: N in C cycles"), or why it could not run.
+inline std::string heapProbe(const BuiltProject& b, const std::string& script, int cycles) {
+  const auto probe = b.dir / "heap_probe";
+  if (!std::filesystem::exists(probe)) {
+    std::string sources;
+    for (const auto& entry : std::filesystem::directory_iterator(b.dir / "platform"))
+      if (entry.path().extension() == ".cpp") sources += " " + entry.path().string();
+    Shell build = shell("c++ -std=c++17 -O1 -Wall -Wextra -Werror -I " + (b.dir / "runtime").string() + " -I " +
+                        (b.dir / "generated").string() + " -I " + (b.dir / "platform").string() + " " +
+                        std::string(RC_SOURCE_DIR) + "/tests/codegen/programs/heap_probe_main.cpp" + sources + " -o " +
+                        probe.string());
+    if (build.status != 0) return "the heap probe does not build:\n" + build.output;
+  }
+  const auto scriptPath = b.dir / "heap.script";
+  std::ofstream(scriptPath) << script;
+  Shell run = shell(probe.string() + " " + scriptPath.string() + " " + (b.dir / "heap.trace").string() + " " +
+                    std::to_string(cycles));
+  return run.output + (run.status == 0 ? "" : "(exit " + std::to_string(run.status) + ")");
+}
+
 // The same for a module of an example of this project (examples/NAME).
 inline const BuiltProject& builtExample(const std::string& example, const std::string& module,
                                         const std::vector<std::pair<std::string, std::string>>& sets,

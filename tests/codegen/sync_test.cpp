@@ -189,5 +189,14 @@ TEST(SyncConnections, AReceiverAnswersOnlyAfterTheExchange) {
   }
 }
 
+// Synchronous and asynchronous exchanges between machines use no heap while the module runs.
+TEST(SyncConnections, UsesNoHeapAfterStartUp) {
+  const BuiltProject& p = syncModule();
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  std::mt19937 rng(13);
+  const std::string out = heapProbe(p, randomScript(rng, {"start.0", "start.1", "start.3", "start.5"}, 200), 200);
+  EXPECT_EQ(out.rfind("allocations: 0 in ", 0), 0u) << out;
+}
+
 }  // namespace
 }  // namespace rc::testing
