@@ -224,8 +224,12 @@ std::string numericBinary(DefScope& s, const Expr& e, const char* op) {
   }
   const std::string a = castTo(t, emitExpr(s, *e.ops[0]));
   const std::string b = castTo(t, emitExpr(s, *e.ops[1]));
-  if (std::string(op) == "%" && t == "double") return "std::fmod(" + a + ", " + b + ")";
-  return "(" + a + " " + op + " " + b + ")";
+  const std::string o = op;
+  // Real + - *: plain IEEE. Integers, and a real / or %: checked (robochart/native.h), where the
+  // semantics has no value (a zero divisor, an overflow) the run stops with a data fault.
+  if (t == "double" && o != "/" && o != "%") return "(" + a + " " + op + " " + b + ")";
+  const char* fn = o == "+" ? "plus" : o == "-" ? "minus" : o == "*" ? "mult" : o == "/" ? "div" : "mod";
+  return concat({"robochart::native::", fn, "(", a, ", ", b, ")"});
 }
 
 std::string comparison(DefScope& s, const Expr& e, const char* op) {
@@ -449,7 +453,8 @@ std::string emitExpr(DefScope& s, const Expr& e) {
       if (e.uop == UnaryOp::Not) return "(!" + emitExpr(s, *e.ops[0]) + ")";
       if (!isNumeric(type)) return unsupported(s, e.range, "negation of a non-number");
       if (s.exact) return concat({"robochart::exact::neg(", emitExpr(s, *e.ops[0]), ", ", exactRange(s, type), ")"});
-      return "(-" + castTo(cppType(s.model, type), emitExpr(s, *e.ops[0])) + ")";
+      if (cppType(s.model, type) == "double") return "(-" + castTo("double", emitExpr(s, *e.ops[0])) + ")";
+      return "robochart::native::neg(robochart::native::toInt(" + emitExpr(s, *e.ops[0]) + "))";
     case ExprKind::Binary: return binary(s, e);
     case ExprKind::IfExpr:
       return concat({"(", emitExpr(s, *e.ops[0]), " ? ", emitExprAs(s, *e.ops[1], type), " : ",
@@ -472,7 +477,13 @@ std::string emitExprAs(DefScope& s, const Expr& e, const sema::Type* target) {
   if (isStructured(target)) s.expected = target;
   std::string text = emitExpr(s, e);
   s.expected = nullptr;
-  if (isNumeric(target) && !s.exact) return castTo(cppType(s.model, target), text);
+  if (isNumeric(target) && !s.exact) {
+    // A negative value where the model has a nat, or one beyond 64 bits, is a data fault.
+    const std::string t = cppType(s.model, target);
+    if (t == "std::uint64_t") return "robochart::native::toNat(" + text + ")";
+    if (t == "std::int64_t") return "robochart::native::toInt(" + text + ")";
+    return castTo(t, text);
+  }
   return text;
 }
 

@@ -92,7 +92,7 @@ std::string machinesHeader(ModulePlan& plan) {
   out += "// The state machines and operations of module " + plan.prefix +
          ": static tables for the runtime and the\n// hooks (guards, actions, communications) as switches.\n#pragma once\n\n";
   out += "#include <algorithm>\n#include <cmath>\n#include <cstdint>\n\n#include \"channels.h\"\n#include \"functions.h\"\n"
-         "#include \"robochart/data.h\"\n#include \"robochart/exact.h\"\n#include \"robochart/machine.h\"\n#include \"robochart/trace.h\"\n#include \"types.h\"\n\n";
+         "#include \"robochart/data.h\"\n#include \"robochart/exact.h\"\n#include \"robochart/machine.h\"\n#include \"robochart/native.h\"\n#include \"robochart/trace.h\"\n#include \"types.h\"\n\n";
   if (plan.exact) out += "// --types exact: every number is a std::int64_t in its finite type, arithmetic saturates.\n\n";
   return out + body;
 }
