@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <map>
 
 #include "codegen/cpp_names.h"
 #include "codegen/cpp_types.h"
@@ -55,9 +56,16 @@ const Expr* stripParens(const Expr* e) {
   return e;
 }
 
+std::string captured(DefScope& s, std::size_t level, std::size_t owner, const void* key, const std::string& text);
+
+// A binder's C++ name; inside a lambda, one bound outside it is copied in (captured).
 std::string binderRef(DefScope& s, const Name* b) {
-  for (auto it = s.binders.rbegin(); it != s.binders.rend(); ++it)
-    if (it->first == b) return it->second;
+  for (std::size_t i = s.binders.size(); i-- > 0;) {
+    if (s.binders[i].first != b) continue;
+    std::size_t owner = 0;  // the frame that binds it
+    while (owner < s.lambdaFrames.size() && s.lambdaFrames[owner].binderMark <= i) ++owner;
+    return captured(s, s.lambdaFrames.size(), owner, b, s.binders[i].second);
+  }
   return {};
 }
 
@@ -67,6 +75,12 @@ std::string freshBinder(DefScope& s, const Name& name) {
 
 // A user function as a value (`override(addOne, {(| 0, 2 |)})`): a robochart::Fn calling it.
 std::string functionValue(DefScope& s, const FunctionDecl& fn, const sema::Type* type, SourceRange range) {
+  std::vector<std::string> vars;
+  typeVariables(s.model.typeOf(fn), vars);
+  for (const auto& p : fn.params) typeVariables(s.model.typeOf(*p), vars);
+  if (!vars.empty())
+    return unsupported(s, range, "the generic function '" + fn.name.text +
+                                     "' as a value (a C++ template has no single value); pass a lambda that calls it instead");
   if (!type || type->kind != TypeKind::Function || type->args.size() != 2 || cppOf(s, type).empty())
     return unsupported(s, range, "the function '" + fn.name.text + "' as a value of this type");
   s.functions.insert(&fn);
@@ -78,15 +92,71 @@ std::string functionValue(DefScope& s, const FunctionDecl& fn, const sema::Type*
          "(" + args + ");\n        return true;\n      })";
 }
 
+// What the body of the innermost lambda frame reads from outside it: `text` is its C++ form in
+// frame `owner` (0: outside every lambda); each frame in between copies it into a static slot
+// when its value is formed, and its plain function reads the slot.
+std::string captured(DefScope& s, std::size_t level, std::size_t owner, const void* key, const std::string& text) {
+  if (level <= owner) return text;
+  auto slot = [&](std::size_t k) { return "c" + std::to_string(s.lambdaFrames[level - 1].id) + "_" + std::to_string(k); };
+  for (std::size_t k = 0; k < s.lambdaFrames[level - 1].captures.size(); ++k)
+    if (s.lambdaFrames[level - 1].captures[k].first == key) return slot(k);
+  std::string outer = captured(s, level - 1, owner, key, text);
+  s.lambdaFrames[level - 1].captures.emplace_back(key, outer);
+  return slot(s.lambdaFrames[level - 1].captures.size() - 1);
+}
+
+void openFrame(DefScope& s, const sema::Type* result) {
+  DefScope::LambdaFrame f;
+  f.binderMark = s.binders.size();
+  f.id = s.freshNames++;
+  f.result = result;
+  s.lambdaFrames.push_back(std::move(f));
+  ++s.lambdaDepth;
+}
+
+// The value `value` (a robochart::Fn or SetWhere of a plain function) of the frame just written,
+// with its captures copied first. A lambda that copies something is one value per place in the
+// model (its slots are static), so it may only be used within the expression that forms it: not
+// where a function value is stored, sent or returned (decided by types).
+std::string closeFrame(DefScope& s, const Expr& e, const std::string& value, bool isLambda) {
+  DefScope::LambdaFrame f = std::move(s.lambdaFrames.back());
+  s.lambdaFrames.pop_back();
+  --s.lambdaDepth;
+  if (f.captures.empty()) return value;
+  if (isLambda) {
+    bool escapes = containsFunction(s.model, s.topType);
+    for (const auto& outer : s.lambdaFrames) escapes = escapes || containsFunction(s.model, outer.result);
+    if (escapes)
+      return unsupported(s, e.range,
+                         "a lambda that reads variables or names bound outside it ('" +
+                             std::string(f.captures[0].second) +
+                             "' here) where its value can outlive the expression (the expression's value, or an enclosing "
+                             "lambda's result, holds a function); bind what it reads with a parameter instead");
+  }
+  std::string out = "[&]() {\n";
+  for (std::size_t k = 0; k < f.captures.size(); ++k) {
+    const std::string slot = "c" + std::to_string(f.id) + "_" + std::to_string(k);
+    out += "        static std::decay_t<decltype(" + f.captures[k].second + ")> " + slot + ";\n        " + slot + " = " +
+           f.captures[k].second + ";\n";
+  }
+  return out + "        return " + value + ";\n      }()";
+}
+
 // `lambda x : A, y : B | P @ e` as a robochart::Fn whose base is a plain function of the
-// arguments (a tuple when there are several); it may read constants and call functions, not the
-// machine's variables, so its value does not change after it is formed (the semantics' graph).
-std::string lambdaValue(DefScope& s, const Expr& e) {
+// arguments (a tuple when there are several). Its value is the semantics' graph formed when the
+// lambda is evaluated: what it reads from outside is copied then (captured).
+std::string lambdaValue(DefScope& s, const Expr& e, const sema::Type* hint) {
   const sema::Type* type = s.model.typeOf(e);
+  // Where a function of another numeric type is wanted (a generic function's parameter), the
+  // lambda is written at that type (its arguments and result converted).
+  if (hint && hint->kind == TypeKind::Function && hint->args.size() == 2 && !cppOf(s, hint).empty() && type &&
+      type->kind == TypeKind::Function && cppOf(s, hint) != cppOf(s, type))
+    type = hint;
   if (!type || type->kind != TypeKind::Function || type->args.size() != 2 || cppOf(s, type).empty())
     return unsupported(s, e.range, "a lambda of type " + sema::typeToString(type));
   const std::string a = cppOf(s, type->args[0]), r = cppOf(s, type->args[1]);
   std::string body = cppOf(s, type) + "(+[](const " + a + "& arg, " + r + "& out) -> bool {\n";
+  openFrame(s, type->args[1]);
   const std::size_t mark = s.binders.size();
   for (std::size_t k = 0; k < e.binders.size(); ++k) {
     const std::string name = freshBinder(s, e.binders[k].name);
@@ -94,12 +164,47 @@ std::string lambdaValue(DefScope& s, const Expr& e) {
             (e.binders.size() == 1 ? std::string("arg") : "std::get<" + std::to_string(k) + ">(arg)") + ";\n        (void)" + name + ";\n";
     s.binders.emplace_back(&e.binders[k].name, name);
   }
-  ++s.lambdaDepth;
   if (!e.ops.empty() && e.ops[0]) body += "        if (!(" + emitExpr(s, *e.ops[0]) + ")) return false;\n";
   body += "        out = " + emitExprAs(s, *e.ops[1], type->args[1]) + ";\n        return true;\n      })";
-  --s.lambdaDepth;
   s.binders.resize(mark);
-  return body;
+  return closeFrame(s, e, body, true);
+}
+
+bool isPredicateSet(DefScope& s, const Expr* e) {
+  e = stripParens(e);
+  if (!e) return false;
+  if (e->kind == ExprKind::Comprehension) return true;
+  if (e->kind == ExprKind::NameRef)
+    if (const Name* b = s.model.binderOf(e->name)) return s.predicateBinders.count(b) > 0;
+  return false;
+}
+
+// `{x : T, y : U | P}` as a robochart::SetWhere: the predicate, asked only for membership.
+std::string comprehension(DefScope& s, const Expr& e, bool allowed) {
+  if (e.ops.size() > 1 && e.ops[1])
+    return unsupported(s, e.range,
+                       "a set comprehension with a term ({x : T | P @ e}); only {x : T | P} tested for membership (`in`, "
+                       "`member`, `notin`, filter's second argument) is supported");
+  if (!allowed)
+    return unsupported(s, e.range,
+                       "a set comprehension used as a set value; {x : T | P} is supported where it is only tested for "
+                       "membership (`in`, `member`, `notin`, filter's second argument, or a let name used so)");
+  const sema::Type* type = s.model.typeOf(e);
+  const sema::Type* elem = type && type->kind == TypeKind::Set && !type->args.empty() ? type->args[0] : nullptr;
+  const std::string t = cppOf(s, elem);
+  if (t.empty()) return unsupported(s, e.range, "a set comprehension of type " + sema::typeToString(type));
+  std::string body = "robochart::SetWhere<" + t + ">(+[](const " + t + "& arg) -> bool {\n";
+  openFrame(s, nullptr);
+  const std::size_t mark = s.binders.size();
+  for (std::size_t k = 0; k < e.binders.size(); ++k) {
+    const std::string name = freshBinder(s, e.binders[k].name);
+    body += "        const auto& " + name + " = " +
+            (e.binders.size() == 1 ? std::string("arg") : "std::get<" + std::to_string(k) + ">(arg)") + ";\n        (void)" + name + ";\n";
+    s.binders.emplace_back(&e.binders[k].name, name);
+  }
+  body += "        return " + (e.ops.empty() || !e.ops[0] ? std::string("true") : emitExpr(s, *e.ops[0])) + ";\n      })";
+  s.binders.resize(mark);
+  return closeFrame(s, e, body, false);
 }
 
 // `let x == v @ body`: an immediately invoked C++ lambda with one constant per binding.
@@ -111,8 +216,15 @@ std::string letValue(DefScope& s, const Expr& e) {
     const sema::Type* t = bt != s.model.binderType.end() ? bt->second : s.model.typeOf(*lb.value);
     std::string cpp = cppOf(s, t);
     const std::string name = freshBinder(s, lb.name);
-    out += "        const " + (cpp.empty() ? std::string("auto") : cpp) + " " + name + " = " + emitExprAs(s, *lb.value, t) +
-           ";\n        (void)" + name + ";\n";
+    const bool predicate = isPredicateSet(s, lb.value.get());
+    if (predicate) {
+      s.allowPredicateSet = true;
+      out += "        const auto " + name + " = " + emitExpr(s, *lb.value) + ";\n        (void)" + name + ";\n";
+      s.predicateBinders.insert(&lb.name);
+    } else {
+      out += "        const " + (cpp.empty() ? std::string("auto") : cpp) + " " + name + " = " + emitExprAs(s, *lb.value, t) +
+             ";\n        (void)" + name + ";\n";
+    }
     s.binders.emplace_back(&lb.name, name);
   }
   out += "        return " + emitExprAs(s, *e.ops[0], s.model.typeOf(e)) + ";\n      }()";
@@ -199,8 +311,13 @@ std::string sinceEntryRead(DefScope& s, const Expr& e, const sema::Type* type) {
                    "sinceEntry(" + std::to_string(s.def.nodes[it->second].depth) + ")");
 }
 
-std::string nameRef(DefScope& s, const Expr& e) {
+std::string nameRef(DefScope& s, const Expr& e, bool allowPredicate) {
   if (const Name* b = s.model.binderOf(e.name)) {
+    if (s.predicateBinders.count(b) && !allowPredicate)
+      return unsupported(s, e.range,
+                         "the set comprehension named '" + e.name.str() +
+                             "' used as a set value; {x : T | P} is supported where it is only tested for membership (`in`, "
+                             "`member`, `notin`, filter's second argument)");
     std::string ref = binderRef(s, b);
     return ref.empty() ? unsupported(s, e.range, "the name '" + e.name.str() + "' here") : ref;
   }
@@ -271,7 +388,9 @@ std::string binary(DefScope& s, const Expr& e) {
       const sema::Type* set = s.model.typeOf(*e.ops[1]);
       if (!set || (set->kind != TypeKind::Set && set->kind != TypeKind::Seq) || set->args.empty())
         return unsupported(s, e.range, "`in` on this value");
-      return concat({"robochart::contains(", emitExpr(s, *e.ops[1]), ", ", emitExprAs(s, *e.ops[0], set->args[0]), ")"});
+      s.allowPredicateSet = true;
+      const std::string container = emitExpr(s, *e.ops[1]);
+      return concat({"robochart::contains(", container, ", ", emitExprAs(s, *e.ops[0], set->args[0]), ")"});
     }
     default: return unsupported(s, e.range, "this operator");
   }
@@ -301,7 +420,19 @@ std::string toolkitCall(DefScope& s, const FunctionDecl& fn, const Expr& e) {
   if ((name == "member" || name == "notin") && n == 2) {
     const sema::Type* set = argType(1);
     const sema::Type* elem = set && !set->args.empty() ? set->args[0] : nullptr;
-    return std::string(name == "notin" ? "!" : "") + "robochart::contains(" + arg(1, nullptr) + ", " + arg(0, elem) + ")";
+    s.allowPredicateSet = true;
+    const std::string container = arg(1, nullptr);
+    return std::string(name == "notin" ? "!" : "") + "robochart::contains(" + container + ", " + arg(0, elem) + ")";
+  }
+  if (name == "range" && n == 2) {
+    const std::string seq = cppOf(s, result);
+    if (seq.empty()) return unsupported(s, e.range, "this call of range");
+    return "robochart::range<" + seq + ">(" + arg(0, s.model.typeOf(*fn.params[0])) + ", " + arg(1, s.model.typeOf(*fn.params[1])) + ")";
+  }
+  if (name == "filter" && n == 2) {
+    const std::string seq = arg(0, result);
+    s.allowPredicateSet = true;
+    return "robochart::filter(" + seq + ", " + arg(1, nullptr) + ")";
   }
   if (name == "subseteq" && n == 2) return "robochart::subsetEq(" + arg(0, nullptr) + ", " + arg(1, argType(0)) + ")";
   if (name == "override" && n == 2) {
@@ -355,6 +486,39 @@ std::string call(DefScope& s, const Expr& e) {
     const std::string text = sema::typeToString(t);
     return text.find('?') != std::string::npos ? text + ", with a type parameter" : text;
   };
+  std::vector<std::string> vars;
+  typeVariables(s.model.typeOf(*fn), vars);
+  for (const auto& p : fn->params) typeVariables(s.model.typeOf(*p), vars);
+  if (!vars.empty()) {
+    // A generic function: a C++ template (functions.h), instantiated here with the types its
+    // arguments and result have, and the capacities of those types' sets and function tables.
+    std::vector<const sema::Type*> capacities;
+    for (const auto& p : fn->params)
+      if (cppGenericType(s.model, s.model.typeOf(*p), s.exact, capacities).empty())
+        return unsupportedFunction("its parameter " + p->name.text + " : " + typeText(s.model.typeOf(*p)));
+    if (cppGenericType(s.model, s.model.typeOf(*fn), s.exact, capacities).empty())
+      return unsupportedFunction("its result type " + typeText(s.model.typeOf(*fn)));
+    std::map<std::string, const sema::Type*> bindings;
+    for (std::size_t i = 0; i < fn->params.size(); ++i)
+      bindTypeVariables(s.model.typeOf(*fn->params[i]), s.model.typeOf(*e.ops[i + 1]), bindings);
+    bindTypeVariables(s.model.typeOf(*fn), s.model.typeOf(e), bindings);
+    std::string targs;
+    for (const std::string& v : vars) {
+      auto it = bindings.find(v);
+      const std::string t = it == bindings.end() ? std::string() : cppOf(s, it->second);
+      if (t.empty() || t == "robochart::Signal")
+        return unsupported(s, e.range, "this call of '" + fn->name.text + "': its type parameter ?" + v + " is " +
+                                           (it == bindings.end() ? std::string("not determined by its arguments")
+                                                                 : "bound to " + sema::typeToString(it->second) + ", which has no C++ form"));
+      targs += (targs.empty() ? "" : ", ") + t;
+    }
+    for (const sema::Type* c : capacities) targs += ", " + std::to_string(elementCapacity(substitute(c, bindings)));
+    s.functions.insert(fn);
+    std::string out = "fn::" + identifier(fn->name.text) + "<" + targs + ">(";
+    for (std::size_t i = 0; i < fn->params.size(); ++i)
+      out += (i ? ", " : "") + emitExprAs(s, *e.ops[i + 1], substitute(s.model.typeOf(*fn->params[i]), bindings));
+    return out + ")";
+  }
   if (cppType(s.model, s.model.typeOf(*fn), s.exact).empty())
     return unsupportedFunction("its result type " + typeText(s.model.typeOf(*fn)));
   for (const auto& p : fn->params)
@@ -374,9 +538,15 @@ std::string call(DefScope& s, const Expr& e) {
 std::string emitVariable(DefScope& s, const QualifiedName& name, const sema::Type** type) {
   const Decl* d = s.model.target(name);
   if (!d) return unsupported(s, name.range, "the name '" + name.str() + "'");
-  if (s.lambdaDepth > 0) {
-    *type = s.model.typeOf(*d);
-    return unsupported(s, name.range, "a lambda that reads the machine's variables ('" + name.str() + "')");
+  if (!s.lambdaFrames.empty()) {  // read in a lambda: copied in when the lambda is formed
+    std::vector<DefScope::LambdaFrame> frames = std::move(s.lambdaFrames);
+    s.lambdaFrames.clear();
+    const int depth = s.lambdaDepth;
+    s.lambdaDepth = 0;
+    std::string outside = emitVariable(s, name, type);
+    s.lambdaFrames = std::move(frames);
+    s.lambdaDepth = depth;
+    return captured(s, s.lambdaFrames.size(), 0, d, outside);
   }
   *type = s.model.typeOf(*d);
   if (cppType(s.model, *type, s.exact).empty() || !*type)
@@ -404,6 +574,15 @@ std::string emitExpr(DefScope& s, const Expr& e) {
   const sema::Type* type = s.model.typeOf(e);
   const sema::Type* hint = s.expected;  // for this expression only, not its operands
   s.expected = nullptr;
+  const bool allowPredicate = s.allowPredicateSet;
+  s.allowPredicateSet = false;
+  struct Depth {
+    DefScope& s;
+    Depth(DefScope& scope, const sema::Type* t) : s(scope) {
+      if (s.exprDepth++ == 0) s.topType = t;
+    }
+    ~Depth() { --s.exprDepth; }
+  } depth(s, type);
   switch (e.kind) {
     case ExprKind::IntLit:
       if (s.exact) return "INT64_C(" + e.text + ")";
@@ -422,7 +601,7 @@ std::string emitExpr(DefScope& s, const Expr& e) {
       return t;
     }
     case ExprKind::BoolLit: return e.boolValue ? "true" : "false";
-    case ExprKind::NameRef: return nameRef(s, e);
+    case ExprKind::NameRef: return nameRef(s, e, allowPredicate);
     case ExprKind::EnumLit: {
       const Decl* d = s.model.target(e.name);
       if (!d || d->kind != ItemKind::EnumLiteral) return unsupported(s, e.range, "this enumeration literal");
@@ -430,6 +609,7 @@ std::string emitExpr(DefScope& s, const Expr& e) {
     }
     case ExprKind::Paren:
       s.expected = hint;
+      s.allowPredicateSet = allowPredicate;
       return concat({"(", emitExpr(s, *e.ops[0]), ")"});
     case ExprKind::Tuple: return tupleLiteral(s, e, hint);
     case ExprKind::SeqLit:
@@ -437,7 +617,8 @@ std::string emitExpr(DefScope& s, const Expr& e) {
     case ExprKind::RecordLit: return recordLiteral(s, e);
     case ExprKind::Index: return indexExpr(s, e);
     case ExprKind::Field: return fieldExpr(s, e);
-    case ExprKind::Lambda: return lambdaValue(s, e);
+    case ExprKind::Lambda: return lambdaValue(s, e, hint);
+    case ExprKind::Comprehension: return comprehension(s, e, allowPredicate);
     case ExprKind::Let: return letValue(s, e);
     case ExprKind::Cast: {
       const sema::Type* target = e.type ? s.model.typeOf(*e.type) : type;

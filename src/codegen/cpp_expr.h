@@ -34,6 +34,20 @@ struct DefScope {
   // Binders in scope (lambda parameters, let names), innermost last: the C++ name of each.
   std::vector<std::pair<const ast::Name*, std::string>> binders = {};
   int lambdaDepth = 0;        // inside a lambda's body: a plain function, no machine state
+  // The lambdas (and set comprehensions) being written, outermost first. What a body reads
+  // from outside it (variables, outer binders) is copied, when the value is formed, into a
+  // static slot of its own (`c<id>_<k>`), which the plain function reads.
+  struct LambdaFrame {
+    std::size_t binderMark = 0;  // its binders start here in `binders`
+    int id = 0;
+    const sema::Type* result = nullptr;  // the type of what its body gives
+    std::vector<std::pair<const void*, std::string>> captures;  // what, and its C++ text outside
+  };
+  std::vector<LambdaFrame> lambdaFrames = {};
+  std::set<const ast::Name*> predicateBinders = {};  // let names bound to `{x : T | P}`
+  bool allowPredicateSet = false;  // the expression being written may be a `{x : T | P}`
+  int exprDepth = 0;                    // nesting of emitExpr
+  const sema::Type* topType = nullptr;  // the type of the outermost expression being written
   int freshNames = 0;         // for the C++ names of binders
   const sema::Type* expected = nullptr;  // the type a literal (`{}`, `<>`) is wanted in
 };

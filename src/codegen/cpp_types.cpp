@@ -134,6 +134,60 @@ std::string valueLiteral(const sema::Model& model, const semantics::Value& v, co
       if (v.kind != ValueKind::Enum || !e || v.i < 0 || static_cast<std::size_t>(v.i) >= e->literals.size()) return {};
       return enumTypeName(model, type->decl) + "::" + identifier(e->literals[static_cast<std::size_t>(v.i)]->name.text);
     }
+    case TypeKind::Product: {  // `std::tuple<A, B>(a, b)`
+      if (v.kind != ValueKind::Tuple || v.elems.size() != type->args.size()) return {};
+      std::string out = cppType(model, type, exact);
+      if (out.empty()) return {};
+      out += "(";
+      for (std::size_t k = 0; k < v.elems.size(); ++k) {
+        std::string c = valueLiteral(model, v.elems[k], type->args[k], exact);
+        if (c.empty()) return {};
+        out += (k ? ", " : "") + c;
+      }
+      return out + ")";
+    }
+    case TypeKind::Record: {
+      const auto* r = ast::as<ast::RecordDecl>(type->decl);
+      if (!r || v.kind != ValueKind::Record || v.elems.size() != r->fields.size()) return {};
+      const std::string t = recordTypeName(model, r);
+      std::string out = "[]() {\n        " + t + " r{};\n";
+      for (std::size_t k = 0; k < r->fields.size(); ++k) {
+        std::string c = valueLiteral(model, v.elems[k], model.typeOf(*r->fields[k]), exact);
+        if (c.empty()) return {};
+        out += "        r." + identifier(r->fields[k]->name.text) + " = " + c + ";\n";
+      }
+      return out + "        return r;\n      }()";
+    }
+    case TypeKind::Seq:
+    case TypeKind::Set: {  // `robochart::Seq<T, N>{a, b}`
+      if ((v.kind != ValueKind::Seq && v.kind != ValueKind::Set) || type->args.empty()) return {};
+      const std::size_t capacity = type->kind == TypeKind::Seq ? seqCapacity() : carrierCapacity(type->args[0]);
+      if (v.elems.size() > capacity) return {};
+      std::string out = cppType(model, type, exact);
+      if (out.empty()) return {};
+      out += "{";
+      for (std::size_t k = 0; k < v.elems.size(); ++k) {
+        std::string c = valueLiteral(model, v.elems[k], type->args[0], exact);
+        if (c.empty()) return {};
+        out += (k ? ", " : "") + c;
+      }
+      return out + "}";
+    }
+    case TypeKind::Function: {  // its graph, a set of pairs: `robochart::Fn<A, R, K>::graph({...})`
+      if (v.kind != ValueKind::Set || type->args.size() != 2 || v.elems.size() > carrierCapacity(type->args[0])) return {};
+      std::string out = cppType(model, type, exact);
+      if (out.empty()) return {};
+      out += "::graph({";
+      for (std::size_t k = 0; k < v.elems.size(); ++k) {
+        const semantics::Value& p = v.elems[k];
+        if (p.kind != ValueKind::Tuple || p.elems.size() != 2) return {};
+        std::string a = valueLiteral(model, p.elems[0], type->args[0], exact), r = valueLiteral(model, p.elems[1], type->args[1], exact);
+        if (a.empty() || r.empty()) return {};
+        out += (k ? ", " : "") + ("std::tuple<" + cppType(model, type->args[0], exact) + ", " + cppType(model, type->args[1], exact) +
+                                  ">(" + a + ", " + r + ")");
+      }
+      return out + "})";
+    }
     default:
       return {};
   }
@@ -211,6 +265,118 @@ std::string exactFits(const sema::Model& model, const semantics::ValueDomain& bo
   std::string out;
   for (const auto& p : parts) out += (out.empty() ? "" : " && ") + p;
   return out;
+}
+
+void typeVariables(const sema::Type* type, std::vector<std::string>& out) {
+  if (!type) return;
+  if (type->kind == TypeKind::TypeVar) {
+    if (std::find(out.begin(), out.end(), type->name) == out.end()) out.push_back(type->name);
+    return;
+  }
+  for (const sema::Type* a : type->args) typeVariables(a, out);
+}
+
+namespace {
+sema::TypeTable& substitutedTypes() {
+  static sema::TypeTable table;
+  return table;
+}
+int numericRank(const sema::Type* t) {
+  if (!t) return -1;
+  switch (t->kind) {
+    case TypeKind::Nat: return 0;
+    case TypeKind::Int: return 1;
+    case TypeKind::Real: return 2;
+    default: return -1;
+  }
+}
+}  // namespace
+
+const sema::Type* substitute(const sema::Type* type, const std::map<std::string, const sema::Type*>& bindings) {
+  if (!type) return type;
+  if (type->kind == TypeKind::TypeVar) {
+    auto it = bindings.find(type->name);
+    return it == bindings.end() ? type : it->second;
+  }
+  if (type->args.empty()) return type;
+  std::vector<const sema::Type*> args;
+  bool changed = false;
+  for (const sema::Type* a : type->args) {
+    args.push_back(substitute(a, bindings));
+    changed = changed || args.back() != a;
+  }
+  if (!changed) return type;
+  return substitutedTypes().make(type->kind, std::move(args), type->dims, type->decl, type->name);
+}
+
+void bindTypeVariables(const sema::Type* declared, const sema::Type* actual, std::map<std::string, const sema::Type*>& bindings) {
+  if (!declared || !actual || actual->kind == TypeKind::Error) return;
+  if (declared->kind == TypeKind::TypeVar) {
+    if (actual->kind == TypeKind::TypeVar) return;
+    auto it = bindings.find(declared->name);
+    if (it == bindings.end()) bindings[declared->name] = actual;
+    else if (numericRank(actual) > numericRank(it->second) && numericRank(it->second) >= 0) it->second = actual;
+    return;
+  }
+  if (declared->kind != actual->kind || declared->args.size() != actual->args.size()) return;
+  for (std::size_t k = 0; k < declared->args.size(); ++k) bindTypeVariables(declared->args[k], actual->args[k], bindings);
+}
+
+std::string cppGenericType(const sema::Model& model, const sema::Type* type, bool exact,
+                           std::vector<const sema::Type*>& capacities) {
+  std::vector<std::string> vars;
+  typeVariables(type, vars);
+  if (vars.empty()) return cppType(model, type, exact);
+  if (type->kind == TypeKind::TypeVar) return identifier(type->name);
+  auto element = [&](std::size_t k) {
+    return k < type->args.size() ? cppGenericType(model, type->args[k], exact, capacities) : std::string();
+  };
+  // The capacity of a set of, or function from, a type with a type variable: a parameter.
+  auto capacity = [&](const sema::Type* elem) {
+    std::vector<std::string> inner;
+    typeVariables(elem, inner);
+    if (inner.empty()) return std::to_string(elementCapacity(elem));
+    auto it = std::find(capacities.begin(), capacities.end(), elem);
+    if (it == capacities.end()) it = capacities.insert(capacities.end(), elem);
+    return "Cap" + std::to_string(it - capacities.begin() + 1);
+  };
+  switch (type->kind) {
+    case TypeKind::Product: {
+      std::string out = "std::tuple<";
+      for (std::size_t k = 0; k < type->args.size(); ++k) {
+        std::string t = element(k);
+        if (t.empty() || t == "robochart::Signal") return {};
+        out += (k ? ", " : "") + t;
+      }
+      return out + ">";
+    }
+    case TypeKind::Seq:
+    case TypeKind::Set: {
+      std::string t = element(0);
+      if (t.empty() || t == "robochart::Signal") return {};
+      const std::string n = type->kind == TypeKind::Seq ? std::to_string(seqCapacity()) : capacity(type->args[0]);
+      return std::string(type->kind == TypeKind::Seq ? "robochart::Seq<" : "robochart::Set<") + t + ", " + n + ">";
+    }
+    case TypeKind::Function: {
+      std::string a = element(0), r = element(1);
+      if (a.empty() || r.empty() || a == "robochart::Signal" || r == "robochart::Signal") return {};
+      return "robochart::Fn<" + a + ", " + r + ", " + capacity(type->args[0]) + ">";
+    }
+    default: return {};
+  }
+}
+
+std::size_t elementCapacity(const sema::Type* element) { return carrierCapacity(element); }
+
+bool containsFunction(const sema::Model& model, const sema::Type* type, int depth) {
+  if (!type || depth > 16) return false;
+  if (type->kind == TypeKind::Function || type->kind == TypeKind::Relation) return true;
+  for (const sema::Type* a : type->args)
+    if (containsFunction(model, a, depth + 1)) return true;
+  if (const auto* r = type->kind == TypeKind::Record ? ast::as<ast::RecordDecl>(type->decl) : nullptr)
+    for (const auto& f : r->fields)
+      if (containsFunction(model, model.typeOf(*f), depth + 1)) return true;
+  return false;
 }
 
 const char* commonNumericType(const sema::Type* a, const sema::Type* b) {

@@ -7,7 +7,9 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "sema/model.h"
 #include "semantics/domain.h"
@@ -45,6 +47,33 @@ std::string valueLiteral(const sema::Model& model, const semantics::Value& v, co
 
 // The default initial value of a variable of `type` (semantics.md §3: 0, true, first literal).
 std::string defaultLiteral(const sema::Model& model, const sema::Type* type, bool exact = false);
+
+// ---- generic functions (type parameters `?X`) ---------------------------------------------------
+
+// The type variables of `type` in order of first appearance (`X` for `?X`), added to `out`.
+void typeVariables(const sema::Type* type, std::vector<std::string>& out);
+
+// `type` with its type variables replaced by `bindings` (name without `?` → type); unbound ones
+// stay. The result lives in a table of the code generator.
+const sema::Type* substitute(const sema::Type* type, const std::map<std::string, const sema::Type*>& bindings);
+
+// Binds the type variables of `declared` by matching it against `actual` (numbers: the widest of
+// the kinds met, so that every argument converts to it).
+void bindTypeVariables(const sema::Type* declared, const sema::Type* actual, std::map<std::string, const sema::Type*>& bindings);
+
+// The C++ spelling of a type that may contain type variables, inside a template whose
+// parameters are the type variables (`X`) and one capacity per element type of a set or key type
+// of a function that contains a type variable (`capacities`: those element types as written,
+// `?X`, in order; the parameter of the k-th is `Cap<k>`). Empty when some part has no C++ form.
+std::string cppGenericType(const sema::Model& model, const sema::Type* type, bool exact,
+                           std::vector<const sema::Type*>& capacities);
+
+// The capacity of a set of `element`s or of the override table of a function from `element`
+// (see setDataCapacities).
+std::size_t elementCapacity(const sema::Type* element);
+
+// Does `type` contain a function type (its values may hold a lambda)?
+bool containsFunction(const sema::Model& model, const sema::Type* type, int depth = 0);
 
 // The C++ type two numeric operands are compared or combined in: real, else int when either
 // is int, else nat.

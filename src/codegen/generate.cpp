@@ -161,9 +161,11 @@ bool generateModule(const sema::Model& model, const ast::Decl& module, const Gen
   const std::string platform = options.platformDir.empty() ? "platform" : options.platformDir;
   add(platform + "/user_platform.cpp", emitUserPlatform(plan), true);
   add(platform + "/functions.cpp", emitUserFunctions(plan), true);
+  if (hasGenericFunctions(plan)) add(platform + "/generic_functions.h", emitUserGenericFunctions(plan), true);
   // Fresh copies of the skeletons (not compiled), to compare the kept files with after a change.
   add("generated/skeleton/user_platform.cpp.txt", emitUserPlatform(plan));
   add("generated/skeleton/functions.cpp.txt", emitUserFunctions(plan));
+  if (hasGenericFunctions(plan)) add("generated/skeleton/generic_functions.h.txt", emitUserGenericFunctions(plan));
   return plan.ok && !diags.hasErrors();
 }
 

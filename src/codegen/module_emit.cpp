@@ -51,11 +51,41 @@ std::string controllerOf(const ModulePlan& plan, int instance) {
   return cut == std::string::npos ? name : name.substr(0, cut);
 }
 
-std::string functionSignature(ModulePlan& plan, const ast::FunctionDecl* fn, bool named) {
-  std::string out = cppType(plan.model, plan.model.typeOf(*fn), plan.exact) + " " + identifier(fn->name.text) + "(";
+bool isGeneric(const ModulePlan& plan, const ast::FunctionDecl* fn) {
+  std::vector<std::string> vars;
+  typeVariables(plan.model.typeOf(*fn), vars);
+  for (const auto& p : fn->params) typeVariables(plan.model.typeOf(*p), vars);
+  return !vars.empty();
+}
+
+// `T f(A a, B b)`; a generic function (type parameters `?X`) is a template over its type
+// parameters, in order of appearance in the parameters then the result, and the capacities of the
+// sets and function tables whose element types contain them (cppGenericType; the calls in
+// cpp_expr.cpp give them in the same order).
+std::string functionSignature(ModulePlan& plan, const ast::FunctionDecl* fn, bool named, std::string* resultType = nullptr) {
+  std::vector<std::string> vars;
+  for (const auto& p : fn->params) typeVariables(plan.model.typeOf(*p), vars);
+  typeVariables(plan.model.typeOf(*fn), vars);
+  std::vector<const sema::Type*> capacities;
+  std::vector<std::string> params;
+  for (const auto& p : fn->params) params.push_back(cppGenericType(plan.model, plan.model.typeOf(*p), plan.exact, capacities));
+  const std::string result = cppGenericType(plan.model, plan.model.typeOf(*fn), plan.exact, capacities);
+  if (resultType) *resultType = result;
+  std::string out;
+  if (!vars.empty()) {
+    std::vector<std::string> order;  // the calls' order: parameters' and result's type variables
+    typeVariables(plan.model.typeOf(*fn), order);
+    for (const auto& p : fn->params) typeVariables(plan.model.typeOf(*p), order);
+    out += "template <";
+    for (std::size_t k = 0; k < order.size(); ++k) out += (k ? ", typename " : "typename ") + identifier(order[k]);
+    for (std::size_t k = 0; k < capacities.size(); ++k)
+      out += ", std::size_t Cap" + std::to_string(k + 1) + " /* " + sema::typeToString(capacities[k]) + " */";
+    out += ">\n";
+  }
+  out += result + " " + identifier(fn->name.text) + "(";
   for (std::size_t i = 0; i < fn->params.size(); ++i) {
     if (i) out += ", ";
-    out += cppType(plan.model, plan.model.typeOf(*fn->params[i]), plan.exact);
+    out += params[i];
     out += named ? " " + identifier(fn->params[i]->name.text) : " /*" + fn->params[i]->name.text + "*/";
   }
   return out + ")";
@@ -156,8 +186,35 @@ std::string emitFunctionsHeader(ModulePlan& plan) {
   out += "// The model's functions without a body in code: the user implements them in the platform\n"
          "// folder (functions.cpp; the skeleton returns the type's default value).\n#pragma once\n\n"
          "#include <cstdint>\n\n#include \"types.h\"\n\nnamespace fn {\n";
-  for (const auto* fn : functionsByName(plan)) out += functionSignature(plan, fn, true) + ";\n";
-  return out + "}  // namespace fn\n";
+  bool generic = false;
+  for (const auto* fn : functionsByName(plan)) {
+    out += functionSignature(plan, fn, true) + ";\n";
+    generic = generic || isGeneric(plan, fn);
+  }
+  out += "}  // namespace fn\n";
+  // Templates are defined where they are called: the user's definitions are a header.
+  if (generic) out += "\n// The generic functions' definitions (platform folder).\n#include \"generic_functions.h\"\n";
+  return out;
+}
+
+bool hasGenericFunctions(const ModulePlan& plan) {
+  for (const auto* fn : plan.functions)
+    if (isGeneric(plan, fn)) return true;
+  return false;
+}
+
+std::string emitUserGenericFunctions(ModulePlan& plan) {
+  std::string out = "// The model's generic functions (type parameters ?X) for module " + plan.prefix +
+                    ", templates written\n// once by `robochart generate` as a skeleton (each returns its type's default "
+                    "value) and never\n// overwritten. Included at the end of generated/functions.h.\n#pragma once\n\n"
+                    "#include <cstddef>\n\n#include \"robochart/data.h\"\n\nnamespace fn {\n";
+  for (const auto* fn : functionsByName(plan)) {
+    if (!isGeneric(plan, fn)) continue;
+    std::string result;
+    const std::string signature = functionSignature(plan, fn, false, &result);
+    out += "\n" + signature + " {\n  return robochart::defaultValue<" + result + ">();\n}\n";
+  }
+  return out + "\n}  // namespace fn\n";
 }
 
 std::string emitPlatformHeader(ModulePlan& plan) {
@@ -431,7 +488,8 @@ std::string emitUserFunctions(ModulePlan& plan) {
                     "// as a skeleton (each returns its type's default value) and never overwritten.\n";
   out += "#include \"functions.h\"\n\nnamespace fn {\n";
   for (const auto* fn : functionsByName(plan))
-    out += functionSignature(plan, fn, false) + " { return " + defaultLiteral(plan.model, plan.model.typeOf(*fn), plan.exact) + "; }\n";
+    if (!isGeneric(plan, fn))
+      out += functionSignature(plan, fn, false) + " { return " + defaultLiteral(plan.model, plan.model.typeOf(*fn), plan.exact) + "; }\n";
   return out + "}  // namespace fn\n";
 }
 

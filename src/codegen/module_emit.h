@@ -18,6 +18,8 @@ std::string emitMain(ModulePlan& plan);                   // generated/main.cpp
 std::string emitCMakeLists(ModulePlan& plan, const std::string& platformDir);  // CMakeLists.txt
 std::string emitUserPlatform(ModulePlan& plan);           // platform/user_platform.cpp (skeleton)
 std::string emitUserFunctions(ModulePlan& plan);          // platform/functions.cpp (skeleton)
+std::string emitUserGenericFunctions(ModulePlan& plan);   // platform/generic_functions.h (skeleton)
+bool hasGenericFunctions(const ModulePlan& plan);
 std::string emitReadme(ModulePlan& plan);                 // README.md
 
 }  // namespace rc::codegen

@@ -210,6 +210,12 @@ class Fn {
   using Base = bool (*)(const A&, R&);
   Fn() = default;
   explicit Fn(Base base) : base_(base) {}
+  // A function given by its graph (a constant's value: a set of pairs), without a base.
+  static Fn graph(std::initializer_list<std::tuple<A, R>> pairs) {
+    Fn out;
+    for (const auto& p : pairs) out.set(std::get<0>(p), std::get<1>(p));
+    return out;
+  }
   bool lookup(const A& a, R& out) const {
     for (std::size_t k = size_; k-- > 0;)
       if (keys_[k] == a) {
@@ -251,6 +257,64 @@ Fn<A, R, K> override(const Fn<A, R, K>& f, const Set<std::tuple<A, R>, N>& pairs
   for (const auto& p : pairs) out.set(std::get<0>(p), std::get<1>(p));
   return out;
 }
+
+// ---- set comprehensions ----------------------------------------------------------------------
+
+// `{x : T | P}` as the predicate P: it is only asked whether a value belongs to it (`in`,
+// `member`, `filter`), which is what the model's set over the carrier of T answers (every value
+// a program holds is in its type's carrier). P is a plain function: what it reads from outside
+// is copied when the set is formed (cpp_expr.cpp, captures).
+template <typename T>
+class SetWhere {
+ public:
+  using value_type = T;
+  using Pred = bool (*)(const T&);
+  SetWhere() = default;
+  explicit SetWhere(Pred pred) : pred_(pred) {}
+  bool member(const T& x) const { return pred_ && pred_(x); }
+
+ private:
+  Pred pred_ = nullptr;
+};
+template <typename T>
+bool contains(const SetWhere<T>& s, const T& x) { return s.member(x); }
+
+// The toolkit's filter(s, a): the elements of s in a, in order.
+template <typename T, std::size_t N, typename S>
+Seq<T, N> filter(const Seq<T, N>& s, const S& a) {
+  Seq<T, N> out;
+  for (const T& x : s)
+    if (a.member(x)) out.push(x);
+  return out;
+}
+
+// The toolkit's range(x, y): <x, x + 1, ..., y> (empty when y < x).
+template <typename S, typename I>
+S range(I lo, I hi) {
+  S out;
+  for (I k = lo; k <= hi && !hasDataFault(); ++k) out.push(static_cast<typename S::value_type>(k));
+  return out;
+}
+
+// ---- default values (semantics.md §3) -------------------------------------------------------
+
+// The default of a type, for generic code (a type parameter's default): 0, `true`, the first
+// literal, empty containers; a record's fields their defaults (the generated struct's members);
+// tuples component-wise.
+template <typename T>
+struct DefaultOf {
+  static T get() { return T{}; }
+};
+template <>
+struct DefaultOf<bool> {
+  static bool get() { return true; }
+};
+template <typename... T>
+struct DefaultOf<std::tuple<T...>> {
+  static std::tuple<T...> get() { return std::tuple<T...>(DefaultOf<T>::get()...); }
+};
+template <typename T>
+T defaultValue() { return DefaultOf<T>::get(); }
 
 // ---- spellings in traces -------------------------------------------------------------------------
 

@@ -39,10 +39,6 @@ namespace fs = std::filesystem;
 const std::map<std::string, std::string>& knownUnsupported() {
   static const std::map<std::string, std::string> list = {
       // With their bounds given (commandLineSets), what is left is the generator's coverage.
-      {"navigation-case-study/RoboChart Turtlebot::Turtlebot",
-       "functions whose result is a function (lambdas passed to mapSeq/foldSeq)"},
-      {"laptop-refurbishing-case-study/RoboChart ScrewDetection::ScrewDetection",
-       "constants of function type (IDEAL_LIGHTING), the toolkit's filter"},
       // Operations declared with `requires` and no nodes (CHTBA, NearestNeighbour): the
       // semantics gives a defined operation without an initial junction no meaning yet.
       {"rc2rs-examples/Harvester main::Harvester", "operation definitions without nodes"},
