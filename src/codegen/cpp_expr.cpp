@@ -654,6 +654,13 @@ std::string emitExprAs(DefScope& s, const Expr& e, const sema::Type* target) {
   std::string text = emitExpr(s, e);
   s.expected = nullptr;
   if (isNumeric(target) && !s.exact) return castTo(cppType(s.model, target), text);
+  // Native mode: a sequence, set or tuple of narrower numbers where wider ones are wanted.
+  const sema::Type* from = s.model.typeOf(e);
+  if (!s.exact && target && from && from->kind == target->kind &&
+      (target->kind == TypeKind::Seq || target->kind == TypeKind::Set || target->kind == TypeKind::Product)) {
+    const std::string a = cppOf(s, from), b = cppOf(s, target);
+    if (!a.empty() && !b.empty() && a != b) return "robochart::convert<" + b + ">(" + text + ")";
+  }
   return text;
 }
 

@@ -16,6 +16,7 @@
 #include <initializer_list>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 
 #include "script.h"
@@ -295,6 +296,42 @@ S range(I lo, I hi) {
   for (I k = lo; k <= hi && !hasDataFault(); ++k) out.push(static_cast<typename S::value_type>(k));
   return out;
 }
+
+// ---- numeric conversions of structured values (native mode) -----------------------------------
+
+// A value where one of a wider numeric type is wanted (`Seq(nat)` where `Seq(real)` is): element
+// by element, as RoboChart's subtyping nat ⊑ int ⊑ real allows.
+template <typename To, typename From>
+struct Convert {
+  static To get(const From& x) { return static_cast<To>(x); }
+};
+template <typename To, typename From>
+To convert(const From& x) {
+  if constexpr (std::is_same<To, From>::value) return x;
+  else return Convert<To, From>::get(x);
+}
+template <typename B, std::size_t M, typename A, std::size_t N>
+struct Convert<Seq<B, M>, Seq<A, N>> {
+  static Seq<B, M> get(const Seq<A, N>& x) {
+    Seq<B, M> out;
+    for (const A& a : x) out.push(convert<B>(a));
+    return out;
+  }
+};
+template <typename B, std::size_t M, typename A, std::size_t N>
+struct Convert<Set<B, M>, Set<A, N>> {
+  static Set<B, M> get(const Set<A, N>& x) {
+    Set<B, M> out;
+    for (const A& a : x) out.insert(convert<B>(a));
+    return out;
+  }
+};
+template <typename... B, typename... A>
+struct Convert<std::tuple<B...>, std::tuple<A...>> {
+  static std::tuple<B...> get(const std::tuple<A...>& x) {
+    return std::apply([](const A&... a) { return std::tuple<B...>(convert<B>(a)...); }, x);
+  }
+};
 
 // ---- default values (semantics.md §3) -------------------------------------------------------
 
