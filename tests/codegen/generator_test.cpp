@@ -100,15 +100,16 @@ TEST(Generator, ReportsUnsupportedConstructsWithTheirPlace) {
 TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   std::string text = kSmall;
   text.replace(text.find("function f(n : nat) : nat { }"), 29,
-               "function f(n : nat) : nat { }\nfunction firstOf(s : Seq(?X)) : ?X { }");
-  text.replace(text.find("entry x = f(x) + 1"), 18, "entry x = firstOf(<x>) ; x = firstOf(<1>) ; x = firstOf(<2>)");
+               "function f(n : nat) : nat { }\nfunction label(n : nat) : string { }");
+  text.replace(text.find("entry x = f(x) + 1"), 18,
+               "entry x = if label(x) == label(1) then 1 else 0 end ; x = if label(2) == label(0) then 1 else 0 end");
   auto g = generate(text);
   EXPECT_FALSE(g->ok);
   int reports = 0;
   for (const Diagnostic& d : g->diags.all())
     if (d.code == "GEN1") {
       ++reports;
-      EXPECT_NE(d.message.find("'firstOf' (its result type ?X, with a type parameter)"), std::string::npos) << d.message;
+      EXPECT_NE(d.message.find("'label' (its result type string)"), std::string::npos) << d.message;
     }
   EXPECT_EQ(reports, 1);
 }
