@@ -46,6 +46,22 @@ const std::map<std::string, std::string>& knownUnsupported() {
   return list;
 }
 
+// Modules that generate, build and run, but whose traces the semantics cannot check here, with
+// the reason: their programs are run (they must not crash or hang) and their traces not
+// replayed. The test fails when one of them is not a module that generates.
+const std::map<std::string, std::string>& notReplayed() {
+  static const std::map<std::string, std::string> list = {
+      {"navigation-case-study/RoboChart Turtlebot::Turtlebot",
+       "the program reports a livelock in its first cycle (its functions are the skeleton's defaults), and "
+       "the exact replay of even the empty trace does not finish within minutes, so whether the model "
+       "livelocks there too is not checked"},
+      {"laptop-refurbishing-case-study/RoboChart ScrewDetection::ScrewDetection",
+       "the finite semantics cannot enumerate its sequence types at these bounds (the carrier of "
+       "Seq(Seq(nat * nat * nat)) has more than 65536 values): conform says it cannot decide"},
+  };
+  return list;
+}
+
 // The `--set` a user gives for a folder: the case studies' instantiations.csp define the bounds
 // in terms of themselves and of the models' given types (RoboTool writes them so; FDR cannot load
 // them either), and `generate` says to give the bounds on the command line instead.
@@ -288,6 +304,7 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
     ASSERT_TRUE(system) << m.key;
 
     const auto tokens = acceptedTokens(m.program, inputTokens(m.project->model, *m.module, m.folder));
+    const bool replay = notReplayed().count(m.key) == 0;
     std::mt19937 rng(1);
     int moduleRuns = 0, moduleReplayed = 0, failures = 0;
     const double replayBefore = replaySeconds;
@@ -313,6 +330,7 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
                       << readText(outputPath) << "\nscript:\n" << script;
         continue;
       }
+      if (!replay) continue;
       ++moduleReplayed;
       if (status != 0) ++stopped;
       std::vector<std::string> trace = lines(readText(tracePath));
@@ -326,13 +344,19 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
       }
     }
     // A module whose every run misses a deadline would test nothing.
-    EXPECT_GT(moduleReplayed, 0) << m.key << ": no trace was replayed";
+    if (replay) {
+      EXPECT_GT(moduleReplayed, 0) << m.key << ": no trace was replayed";
+    }
     if (std::getenv("RC_CODEGEN_TIMES"))
       std::printf("  %-70s %4d runs, %7.2f s replaying\n", m.key.c_str(), moduleRuns, replaySeconds - replayBefore);
     runs += moduleRuns;
     replayed += moduleReplayed;
   }
   if (fs::exists(RC_CORPUS_DIR)) {
+    for (const auto& [key, why] : notReplayed())
+      EXPECT_TRUE(std::any_of(corpus.modules().begin(), corpus.modules().end(),
+                              [&](const CorpusModule& m) { return m.key == key && m.generationError.empty(); }))
+          << "notReplayed() names " << key << ", which is not a module that generates";
     for (const auto& [key, why] : knownUnsupported()) {
       EXPECT_TRUE(std::any_of(corpus.modules().begin(), corpus.modules().end(),
                               [&](const CorpusModule& m) { return m.key == key; }))
