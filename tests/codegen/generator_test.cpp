@@ -114,6 +114,47 @@ TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   EXPECT_EQ(reports, 1);
 }
 
+// What the generator still refuses of functions and comprehensions, each with a message that
+// says what is supported instead (docs/generate.md).
+std::string firstGen1(const Generated& g) {
+  for (const Diagnostic& d : g.diags.all())
+    if (d.code == "GEN1") return d.message;
+  return "";
+}
+
+TEST(Generator, AComprehensionWithATermIsRefusedSayingWhatIsSupported) {
+  std::string text = kSmall;
+  text.replace(text.find("entry x = f(x) + 1"), 18, "entry x = if x in {n : nat | n > 1 @ n * 2} then 1 else 0 end");
+  auto g = generate(text);
+  EXPECT_FALSE(g->ok);
+  const std::string m = firstGen1(*g);
+  EXPECT_NE(m.find("a set comprehension with a term"), std::string::npos) << m;
+  EXPECT_NE(m.find("only {x : T | P} tested for membership"), std::string::npos) << m;
+}
+
+TEST(Generator, AComprehensionUsedAsASetValueIsRefused) {
+  std::string text = kSmall;
+  text.replace(text.find("var x : nat"), 11, "var x : nat, s : Set(nat)");
+  text.replace(text.find("entry x = f(x) + 1"), 18, "entry s = {n : nat | n > 1}");
+  auto g = generate(text);
+  EXPECT_FALSE(g->ok);
+  const std::string m = firstGen1(*g);
+  EXPECT_NE(m.find("a set comprehension used as a set value"), std::string::npos) << m;
+}
+
+TEST(Generator, AGenericFunctionUsedAsAValueIsRefused) {
+  std::string text = kSmall;
+  text.replace(text.find("function f(n : nat) : nat { }"), 29,
+               "function f(n : nat) : nat { }\nfunction firstOf(s : Seq(?X)) : ?X { }");
+  text.replace(text.find("var x : nat"), 11, "var x : nat, g : Seq(nat) -> nat");
+  text.replace(text.find("entry x = f(x) + 1"), 18, "entry g = firstOf");
+  auto g = generate(text);
+  EXPECT_FALSE(g->ok);
+  const std::string m = firstGen1(*g);
+  EXPECT_NE(m.find("the generic function 'firstOf' as a value"), std::string::npos) << m;
+  EXPECT_NE(m.find("pass a lambda that calls it instead"), std::string::npos) << m;
+}
+
 TEST(Generator, ExactTypesUseTheCheckersSaturatingArithmetic) {
   codegen::GenerateOptions options;
   options.types = codegen::TypeMode::Exact;
