@@ -5,12 +5,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/verify_build.h"
+#include "cli/verify_progress.h"
 #include "cli/verify_project.h"
 #include "cli/verify_report.h"
 #include "cli/verify_target.h"
@@ -30,6 +32,7 @@ struct ConformOptions {
   std::vector<std::string> sets;
   std::string format = "text";
   bool noWarnings = false;
+  std::size_t maxStates = 1'000'000;
 };
 
 int fail(const std::string& message, int status) {
@@ -71,6 +74,7 @@ int runConform(const ConformOptions& opt) {
     return fail("--types must be 'native' or 'exact', not '" + opt.types + "'", kExitUsage);
   if (opt.format != "text" && opt.format != "json")
     return fail("--format must be 'text' or 'json', not '" + opt.format + "'", kExitUsage);
+  if (opt.maxStates == 0) return fail("--max-states must be at least 1", kExitUsage);
   std::string error;
   auto sets = parseSetPairs(opt.sets, error);
   if (!sets) return fail(error, kExitUsage);
@@ -94,7 +98,21 @@ int runConform(const ConformOptions& opt) {
 
   std::vector<std::string> events;
   for (const auto& t : trace) events.push_back(t.event);
-  semantics::ReplayResult r = semantics::replayTrace(*built.system, events);
+  // A τ-closure can take long on a large model: progress on a terminal, Ctrl-C stops cleanly.
+  semantics::ReplayOptions replayOptions;
+  replayOptions.maxStates = opt.maxStates;
+  replayOptions.cancel = &installInterruptFlag();
+  ProgressDisplay progress;
+  progress.begin("replaying " + opt.traceFile);
+  const auto started = std::chrono::steady_clock::now();
+  replayOptions.progress = [&](std::size_t, std::size_t states) {
+    check::Statistics stats;
+    stats.states = states;
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    progress.update(stats);
+  };
+  semantics::ReplayResult r = semantics::replayTrace(*built.system, events, replayOptions);
+  progress.end();
   if (!r.error.empty()) return fail("cannot decide: " + r.error, kExitModelErrors);
   const std::string values = opt.types == "exact" ? "bounded types" : "concrete values";
 
@@ -173,6 +191,8 @@ void addConformCommand(CLI::App& app, Action& run) {
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a constant (Stm::c=2) or, with --types exact, a type bound");
   cmd->add_option("--format", opt->format, "text (default) or json");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
+  cmd->add_option("--max-states", opt->maxStates,
+                  "the most states the model may be in at once while replaying (default 1000000)");
   cmd->callback([opt, &run] { run = [opt] { return runConform(*opt); }; });
 }
 

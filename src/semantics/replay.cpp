@@ -11,11 +11,21 @@ namespace {
 
 using StateSet = std::unordered_set<std::string>;
 
-// Adds every state reachable from `states` by τ (the states themselves included).
-bool closeUnderTau(RoboChartSystem& system, StateSet& states, std::size_t limit, std::string& error) {
+// Adds every state reachable from `states` by τ (the states themselves included); `accepted`
+// events of the trace have been replayed (for progress and messages).
+bool closeUnderTau(RoboChartSystem& system, StateSet& states, const ReplayOptions& options, std::size_t accepted,
+                   std::string& error) {
   std::vector<std::string> todo(states.begin(), states.end());
   system.setReplayEvent("");
-  while (!todo.empty()) {
+  const std::string where = accepted == 0 ? "at the start of the trace" : "after its first " + std::to_string(accepted) + " events";
+  for (std::size_t expanded = 0; !todo.empty(); ++expanded) {
+    if ((expanded & 4095) == 4095) {
+      if (options.progress) options.progress(accepted, states.size());
+      if (options.cancel && options.cancel->load()) {
+        error = "interrupted " + where + ", with " + std::to_string(states.size()) + " states found so far";
+        return false;
+      }
+    }
     std::string s = std::move(todo.back());
     todo.pop_back();
     system.forEachSuccessor(s, [&](check::Label label, std::string_view next) {
@@ -23,8 +33,9 @@ bool closeUnderTau(RoboChartSystem& system, StateSet& states, std::size_t limit,
       auto [it, added] = states.emplace(next);
       if (added) todo.push_back(*it);
     });
-    if (states.size() > limit) {
-      error = "more than " + std::to_string(limit) + " states after one event: the model is too nondeterministic to replay";
+    if (states.size() > options.maxStates) {
+      error = "more than " + std::to_string(options.maxStates) + " states the model can be in " + where +
+              " (its internal moves): too many to follow; raise --max-states to try harder";
       return false;
     }
   }
@@ -41,7 +52,7 @@ ReplayResult replayTrace(RoboChartSystem& system, const std::vector<std::string>
   std::string initial;
   system.initialState(initial);
   current.insert(initial);
-  if (!closeUnderTau(system, current, options.maxStates, result.error)) return result;
+  if (!closeUnderTau(system, current, options, 0, result.error)) return result;
   for (const std::string& event : trace) {
     if (system.runtimeError()) break;
     StateSet next;
@@ -57,7 +68,7 @@ ReplayResult replayTrace(RoboChartSystem& system, const std::vector<std::string>
       break;
     }
     current = std::move(next);
-    if (!closeUnderTau(system, current, options.maxStates, result.error)) return result;
+    if (!closeUnderTau(system, current, options, result.accepted + 1, result.error)) return result;
     ++result.accepted;
   }
   if (const auto& runtime = system.runtimeError()) {

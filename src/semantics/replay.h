@@ -4,7 +4,9 @@
 // replay, with the longest prefix that is a trace and the configurations at that point.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,11 @@ struct ReplayOptions {
   // A bound on the states followed at once (τ-closures of a nondeterministic model can grow);
   // replay stops with an error beyond it.
   std::size_t maxStates = 1'000'000;
+  // Set to true (Ctrl-C) to stop with an error saying how far the replay got.
+  const std::atomic<bool>* cancel = nullptr;
+  // Called every few thousand states while a τ-closure grows: the events replayed so far and the
+  // states the system can be in (the caller throttles display).
+  std::function<void(std::size_t accepted, std::size_t states)> progress;
 };
 
 struct ReplayResult {

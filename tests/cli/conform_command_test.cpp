@@ -182,6 +182,35 @@ TEST(Conform, UsageErrorsExitTwo) {
   EXPECT_EQ(conform("p::Count", "tock\n", "--types fast").status, 2);
 }
 
+// Count up internally, nondeterministically stopping at any n <= 5 (junction loop): after the
+// start the machine can be in 12 states (at j or in S, n = 0..5), all by internal moves.
+const char* kBranching = R"(package q
+interface I { event done : nat }
+stm Up {
+  uses I
+  var n : nat
+  initial i0
+  junction j
+  state S { entry done!n }
+  transition t0 { from i0 to j }
+  transition t1 { from j to j condition n < 5 action n = n + 1 }
+  transition t2 { from j to S }
+}
+)";
+
+TEST(Conform, TooManyStatesToFollowIsReportedWithTheBoundToRaise) {
+  TempProject p(Files{{"m.rct", kBranching}, {"t.trace", "q::Up::done.out.4\n"}}, "rc-conform-states");
+  auto fine = conformIn(p, "q::Up", "t.trace");
+  EXPECT_EQ(fine.status, 0) << fine.output;
+  auto bounded = conformIn(p, "q::Up", "t.trace --max-states 3");
+  EXPECT_EQ(bounded.status, 1) << bounded.output;
+  EXPECT_NE(bounded.output.find("cannot decide: more than 3 states the model can be in at the start of the trace"),
+            std::string::npos)
+      << bounded.output;
+  EXPECT_NE(bounded.output.find("raise --max-states"), std::string::npos) << bounded.output;
+  EXPECT_EQ(conformIn(p, "q::Up", "t.trace --max-states 0").status, 2);
+}
+
 TEST(Conform, TupleValuesWithSpacesAreOneEvent) {
   // The semantics spells a pair `(1, 2)`: the space inside the brackets does not split the line.
   const char* model = R"(package q
