@@ -142,6 +142,19 @@ std::string closeFrame(DefScope& s, const Expr& e, const std::string& value, boo
   return out + "        return " + value + ";\n      }()";
 }
 
+// The binders of a lambda or comprehension as constants of its plain function's argument `arg`
+// (a tuple when there are several), pushed on s.binders (the caller pops them).
+std::string bindArguments(DefScope& s, const Expr& e) {
+  std::string out;
+  for (std::size_t k = 0; k < e.binders.size(); ++k) {
+    const std::string name = freshBinder(s, e.binders[k].name);
+    out += "        const auto& " + name + " = " +
+           (e.binders.size() == 1 ? std::string("arg") : "std::get<" + std::to_string(k) + ">(arg)") + ";\n        (void)" + name + ";\n";
+    s.binders.emplace_back(&e.binders[k].name, name);
+  }
+  return out;
+}
+
 // `lambda x : A, y : B | P @ e` as a robochart::Fn whose base is a plain function of the
 // arguments (a tuple when there are several). Its value is the semantics' graph formed when the
 // lambda is evaluated: what it reads from outside is copied then (captured).
@@ -158,12 +171,7 @@ std::string lambdaValue(DefScope& s, const Expr& e, const sema::Type* hint) {
   std::string body = cppOf(s, type) + "(+[](const " + a + "& arg, " + r + "& out) -> bool {\n";
   openFrame(s, type->args[1]);
   const std::size_t mark = s.binders.size();
-  for (std::size_t k = 0; k < e.binders.size(); ++k) {
-    const std::string name = freshBinder(s, e.binders[k].name);
-    body += "        const auto& " + name + " = " +
-            (e.binders.size() == 1 ? std::string("arg") : "std::get<" + std::to_string(k) + ">(arg)") + ";\n        (void)" + name + ";\n";
-    s.binders.emplace_back(&e.binders[k].name, name);
-  }
+  body += bindArguments(s, e);
   if (!e.ops.empty() && e.ops[0]) body += "        if (!(" + emitExpr(s, *e.ops[0]) + ")) return false;\n";
   body += "        out = " + emitExprAs(s, *e.ops[1], type->args[1]) + ";\n        return true;\n      })";
   s.binders.resize(mark);
@@ -196,12 +204,7 @@ std::string comprehension(DefScope& s, const Expr& e, bool allowed) {
   std::string body = "robochart::SetWhere<" + t + ">(+[](const " + t + "& arg) -> bool {\n";
   openFrame(s, nullptr);
   const std::size_t mark = s.binders.size();
-  for (std::size_t k = 0; k < e.binders.size(); ++k) {
-    const std::string name = freshBinder(s, e.binders[k].name);
-    body += "        const auto& " + name + " = " +
-            (e.binders.size() == 1 ? std::string("arg") : "std::get<" + std::to_string(k) + ">(arg)") + ";\n        (void)" + name + ";\n";
-    s.binders.emplace_back(&e.binders[k].name, name);
-  }
+  body += bindArguments(s, e);
   body += "        return " + (e.ops.empty() || !e.ops[0] ? std::string("true") : emitExpr(s, *e.ops[0])) + ";\n      })";
   s.binders.resize(mark);
   return closeFrame(s, e, body, false);
@@ -333,19 +336,17 @@ std::string nameRef(DefScope& s, const Expr& e, bool allowPredicate) {
 std::string numericBinary(DefScope& s, const Expr& e, const char* op) {
   const std::string t = cppType(s.model, s.model.typeOf(e));
   if (!isNumeric(s.model.typeOf(e))) return unsupported(s, e.range, "this operator on non-numbers");
-  if (s.exact) {
-    const std::string range = exactRange(s, s.model.typeOf(e));
-    const std::string o = op;
-    const char* fn = o == "+" ? "plus" : o == "-" ? "minus" : o == "*" ? "mult" : o == "/" ? "div" : "mod";
-    return concat({"robochart::exact::", fn, "(", emitExpr(s, *e.ops[0]), ", ", emitExpr(s, *e.ops[1]), ", ", range, ")"});
-  }
+  const std::string o = op;
+  // The runtime's name of the operation (robochart/exact.h and robochart/native.h).
+  const char* fn = o == "+" ? "plus" : o == "-" ? "minus" : o == "*" ? "mult" : o == "/" ? "div" : "mod";
+  if (s.exact)
+    return concat({"robochart::exact::", fn, "(", emitExpr(s, *e.ops[0]), ", ", emitExpr(s, *e.ops[1]), ", ",
+                   exactRange(s, s.model.typeOf(e)), ")"});
   const std::string a = castTo(t, emitExpr(s, *e.ops[0]));
   const std::string b = castTo(t, emitExpr(s, *e.ops[1]));
-  const std::string o = op;
   // Real + - *: plain IEEE. Integers, and a real / or %: checked (robochart/native.h), where the
   // semantics has no value (a zero divisor, an overflow) the run stops with a data fault.
   if (t == "double" && o != "/" && o != "%") return "(" + a + " " + op + " " + b + ")";
-  const char* fn = o == "+" ? "plus" : o == "-" ? "minus" : o == "*" ? "mult" : o == "/" ? "div" : "mod";
   return concat({"robochart::native::", fn, "(", a, ", ", b, ")"});
 }
 

@@ -41,34 +41,53 @@ void setDataCapacities(std::size_t seqCapacity, const semantics::ValueDomain* bo
 
 std::string recordTypeName(const sema::Model& model, const ast::Decl* recordDecl) { return enumTypeName(model, recordDecl); }
 
-std::string cppType(const sema::Model& model, const sema::Type* type, bool exact) {
-  if (!type || type->kind == TypeKind::Unit) return "robochart::Signal";
-  if (exact && isNumeric(type)) return "std::int64_t";
-  auto element = [&](std::size_t k) { return k < type->args.size() ? cppType(model, type->args[k], exact) : std::string(); };
+namespace {
+
+// The C++ form of a tuple, sequence, set or function type from the forms of its parts
+// (`element(k)`) and the capacity of a set or a function's table (`capacity(key type)`); empty
+// when a part has none. Shared by cppType and cppGenericType, which differ only in those two.
+template <typename Element, typename Capacity>
+std::string composedType(const sema::Type* type, Element element, Capacity capacity) {
+  auto usable = [](const std::string& t) { return !t.empty() && t != "robochart::Signal"; };
   switch (type->kind) {
     case TypeKind::Product: {
       std::string out = "std::tuple<";
       for (std::size_t k = 0; k < type->args.size(); ++k) {
         std::string t = element(k);
-        if (t.empty() || t == "robochart::Signal") return {};
+        if (!usable(t)) return {};
         out += (k ? ", " : "") + t;
       }
       return out + ">";
     }
-    case TypeKind::Record: return type->decl ? recordTypeName(model, type->decl) : std::string();
     case TypeKind::Seq:
     case TypeKind::Set: {
       std::string t = element(0);
-      if (t.empty() || t == "robochart::Signal") return {};
-      const std::size_t n = type->kind == TypeKind::Seq ? seqCapacity() : carrierCapacity(type->args[0]);
-      return std::string(type->kind == TypeKind::Seq ? "robochart::Seq<" : "robochart::Set<") + t + ", " +
-             std::to_string(n) + ">";
+      if (!usable(t)) return {};
+      const std::string n = type->kind == TypeKind::Seq ? std::to_string(seqCapacity()) : capacity(type->args[0]);
+      return std::string(type->kind == TypeKind::Seq ? "robochart::Seq<" : "robochart::Set<") + t + ", " + n + ">";
     }
     case TypeKind::Function: {
       std::string a = element(0), r = element(1);
-      if (a.empty() || r.empty() || a == "robochart::Signal" || r == "robochart::Signal") return {};
-      return "robochart::Fn<" + a + ", " + r + ", " + std::to_string(carrierCapacity(type->args[0])) + ">";
+      if (!usable(a) || !usable(r)) return {};
+      return "robochart::Fn<" + a + ", " + r + ", " + capacity(type->args[0]) + ">";
     }
+    default: return {};
+  }
+}
+
+}  // namespace
+
+std::string cppType(const sema::Model& model, const sema::Type* type, bool exact) {
+  if (!type || type->kind == TypeKind::Unit) return "robochart::Signal";
+  if (exact && isNumeric(type)) return "std::int64_t";
+  auto element = [&](std::size_t k) { return k < type->args.size() ? cppType(model, type->args[k], exact) : std::string(); };
+  switch (type->kind) {
+    case TypeKind::Product:
+    case TypeKind::Seq:
+    case TypeKind::Set:
+    case TypeKind::Function:
+      return composedType(type, element, [](const sema::Type* key) { return std::to_string(carrierCapacity(key)); });
+    case TypeKind::Record: return type->decl ? recordTypeName(model, type->decl) : std::string();
     default: break;
   }
   switch (type->kind) {
@@ -340,30 +359,7 @@ std::string cppGenericType(const sema::Model& model, const sema::Type* type, boo
     if (it == capacities.end()) it = capacities.insert(capacities.end(), elem);
     return "Cap" + std::to_string(it - capacities.begin() + 1);
   };
-  switch (type->kind) {
-    case TypeKind::Product: {
-      std::string out = "std::tuple<";
-      for (std::size_t k = 0; k < type->args.size(); ++k) {
-        std::string t = element(k);
-        if (t.empty() || t == "robochart::Signal") return {};
-        out += (k ? ", " : "") + t;
-      }
-      return out + ">";
-    }
-    case TypeKind::Seq:
-    case TypeKind::Set: {
-      std::string t = element(0);
-      if (t.empty() || t == "robochart::Signal") return {};
-      const std::string n = type->kind == TypeKind::Seq ? std::to_string(seqCapacity()) : capacity(type->args[0]);
-      return std::string(type->kind == TypeKind::Seq ? "robochart::Seq<" : "robochart::Set<") + t + ", " + n + ">";
-    }
-    case TypeKind::Function: {
-      std::string a = element(0), r = element(1);
-      if (a.empty() || r.empty() || a == "robochart::Signal" || r == "robochart::Signal") return {};
-      return "robochart::Fn<" + a + ", " + r + ", " + capacity(type->args[0]) + ">";
-    }
-    default: return {};
-  }
+  return composedType(type, element, capacity);
 }
 
 std::size_t elementCapacity(const sema::Type* element) { return carrierCapacity(element); }
