@@ -33,8 +33,9 @@ variants = ["generated", "switch", "statechart"]
 ns, cycles, operations = {}, 0, 0
 for b in data["benchmarks"]:
     name = b["name"].split("/")[-1]
-    if name in variants:
+    if name in variants or name == "platform":
         ns[name] = b["ns_per_cycle"] * 1e9  # the counter is seconds of CPU time per cycle
+    if name in variants:
         cycles, operations = int(b["cycles"]), int(b["operations"])
 
 def size_of(path):
@@ -95,23 +96,39 @@ gen_switch = ns["generated"] / ns["switch"]
 boost_gen = ns["statechart"] / ns["generated"]
 print(f"  generated/switch = {gen_switch:.2f}   (aim <= 1.5: {'met' if gen_switch <= 1.5 else 'not met'})")
 print(f"  statechart/generated = {boost_gen:.2f}   (aim >= 10: {'met' if boost_gen >= 10 else 'not met'})")
+# The platform's share (Sense, five polls, Actuate through the virtual interface, every cycle)
+# is the same in all three; without it, what each machine costs on its own.
+floor = ns.get("platform")
+if floor is not None:
+    own = {v: ns[v] - floor for v in variants}
+    print(f"  platform calls alone: {floor:.1f} ns/cycle; without them: " +
+          ", ".join(f"{v} {own[v]:.1f}" for v in variants) +
+          f"; generated/switch = {own['generated'] / own['switch']:.2f}, "
+          f"statechart/generated = {own['statechart'] / own['generated']:.2f}, "
+          f"statechart/switch = {own['statechart'] / own['switch']:.2f}")
 # Instructions per cycle, independent of the machine's load: callgrind counts only inside the
 # variant's run function of its size program (when valgrind is installed).
 if shutil.which("valgrind"):
     counts = {}
-    for v in variants:
+    for v in variants + ["platform"]:
         program = os.path.join(build, "bench", f"bench_codegen_size_{v}")
-        run = "run" + v[0].upper() + v[1:]
+        run = "runPlatformOnly" if v == "platform" else "run" + v[0].upper() + v[1:]
         with tempfile.TemporaryDirectory() as tmp:
             done = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={tmp}/out",
                                    f"--toggle-collect=rc::bench::{run}*", program], capture_output=True, text=True)
         found = re.search(r"refs:\s+([\d,]+)", done.stderr)
         if found:
-            counts[v] = int(found.group(1).replace(",", "")) / cycles
-    if len(counts) == len(variants):
+            # (the platform run goes through every cycle of every mission: its own count)
+            n = int(re.search(r"(\d+) cycles", done.stdout).group(1)) if v == "platform" else cycles
+            counts[v] = int(found.group(1).replace(",", "")) / n
+    if all(v in counts for v in variants):
         print("  instructions per cycle (callgrind): " +
               ", ".join(f"{v} {counts[v]:.0f}" for v in variants) +
               f"; generated/switch = {counts['generated'] / counts['switch']:.2f}")
+    if "platform" in counts and all(v in counts for v in variants):
+        p = counts["platform"]
+        print(f"  instructions per cycle without the platform calls ({p:.0f}): " +
+              ", ".join(f"{v} {counts[v] - p:.0f}" for v in variants))
 else:
     print("  (instructions per cycle: install valgrind for the callgrind count)")
 if len(checksums) != 1:

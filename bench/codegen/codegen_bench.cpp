@@ -3,7 +3,9 @@
 // all driven with the same seeded input through the same counting no-op platform. Before timing,
 // the three must have done the same work (same operation calls, in the same cycles, with the
 // same arguments); otherwise the program stops with status 1. Aim: generated within 1.5x of the
-// switch, and at least 10x faster than Boost.Statechart.
+// switch, and at least 10x faster than Boost.Statechart. A fourth run makes only the platform
+// calls every variant makes each cycle: the platform's share, so the script can also compare
+// what each machine costs on its own.
 #include <benchmark/benchmark.h>
 
 #include <cinttypes>
@@ -64,6 +66,7 @@ void runVariant(benchmark::State& state) {
 BENCHMARK_TEMPLATE(runVariant, runGenerated)->Name("BM_Movement/generated");
 BENCHMARK_TEMPLATE(runVariant, runSwitch)->Name("BM_Movement/switch");
 BENCHMARK_TEMPLATE(runVariant, runStatechart)->Name("BM_Movement/statechart");
+BENCHMARK_TEMPLATE(runVariant, runPlatformOnly)->Name("BM_Movement/platform");
 
 }  // namespace
 

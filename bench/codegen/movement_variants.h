@@ -13,5 +13,8 @@ namespace rc::bench {
 CallLog runGenerated(const std::vector<Mission>& missions);   // robochart generate (generated_movement.cpp)
 CallLog runSwitch(const std::vector<Mission>& missions);      // hand-written enum/switch (switch_movement.cpp)
 CallLog runStatechart(const std::vector<Mission>& missions);  // Boost.Statechart (statechart_movement.cpp)
+// Only the platform calls every variant makes each cycle, on every cycle of every mission
+// (platform_only_movement.cpp): the floor under all three, not a fourth implementation.
+CallLog runPlatformOnly(const std::vector<Mission>& missions);
 
 }  // namespace rc::bench

@@ -118,6 +118,8 @@ class DefEmitter {
       // Arguments are evaluated in the caller before the operation frame starts.
       for (std::size_t a = 0; a < in.args.size() && a < op.params.size(); ++a)
         body += "      auto a" + str(static_cast<int>(a)) + " = " + emitExprAs(scope_, *in.args[a], op.paramTypes[a]) + ";\n";
+      // An argument with no value (a data fault) stops the call before the operation starts.
+      if (!in.args.empty()) body += "      if (robochart::hasDataFault()) return nullptr;\n";
       for (std::size_t a = 0; a < in.args.size() && a < op.params.size(); ++a)
         body += "      " + member + ".p_" + identifier(op.params[a]->name.text) + " = a" + str(static_cast<int>(a)) + ";\n";
       if (callers_->count(in.operation) && callers_->at(in.operation).size() == 1)
@@ -229,7 +231,7 @@ class DefEmitter {
             const std::string var = emitVariable(scope_, *t.inputVar, &vt);
             accept = "[&](const " + type + "& value) {\n        const auto saved = " + var + ";\n        " +
                      storeInput(t.inputVar, "value") + "\n        const bool holds = " + emitExpr(scope_, *t.condition) +
-                     ";\n        " + var + " = saved;\n        return holds;\n      }";
+                     ";\n        " + var + " = saved;\n        return holds && !robochart::hasDataFault();\n      }";
           }
           triggerCode_[static_cast<int>(i)] = "{\n" + quickReject(t.event, "    ") + "    " + type + " value{};\n    if (!receive_" + eventId(t.event) + "(value, " +
                                               accept + ")) return false;\n    " + storeInput(t.inputVar, "value") +
@@ -338,7 +340,10 @@ class DefEmitter {
   // so does takeTransition with constant indices (the compiler inlines them there).
   std::string transitionFunctions() {
     std::string out;
-    for (const auto& [i, expr] : guardCode_) out += "  bool guard_" + str(i) + "() { return " + expr + "; }\n";
+    // A condition with no value (a data fault: a function applied outside its domain) holds
+    // for no transition; the module reports the fault after the step.
+    for (const auto& [i, expr] : guardCode_)
+      out += "  bool guard_" + str(i) + "() { return (" + expr + ") && !robochart::hasDataFault(); }\n";
     for (const auto& [i, code] : triggerCode_) out += "  bool trigger_" + str(i) + "() " + code;
     for (const auto& [pc, code] : assignCode_) out += "  bool assign_" + str(pc) + "() " + code;
     for (const auto& [pc, code] : amountCode_) out += "  std::int64_t amount_" + str(pc) + "() { return " + code + "; }\n";
@@ -654,6 +659,8 @@ class DefEmitter {
       out += "      auto " + name + " = " + emitExprAs(scope_, *in.args[a], t) + ";\n";
       args.push_back(name);
     }
+    // An argument with no value (a data fault) stops here: the call is neither recorded nor made.
+    if (!args.empty()) out += "      if (robochart::hasDataFault()) return false;\n";
     const auto& calls = plan_.structure.instances[instance_].calls;
     auto it = calls.find(call.name);
     if (it == calls.end()) return out;  // not visible: the call is an internal step

@@ -85,7 +85,11 @@ class CycleReporter final : public Reporter {
  public:
   void report(const char* machine, const char* what, const char* where) override {
     ++count_;
-    if (!quiet_) std::fprintf(stderr, "cycle %llu: %s: %s (%s)\n", static_cast<unsigned long long>(cycle_), machine, what, where);
+    if (quiet_) return;
+    if (where && *where)
+      std::fprintf(stderr, "cycle %llu: %s: %s (%s)\n", static_cast<unsigned long long>(cycle_), machine, what, where);
+    else  // (a data fault of the module: no state to name)
+      std::fprintf(stderr, "cycle %llu: %s: %s\n", static_cast<unsigned long long>(cycle_), machine, what);
   }
   void setCycle(std::uint64_t c) { cycle_ = c; }
   void setQuiet(bool q) { quiet_ = q; }

@@ -230,21 +230,61 @@ class Fn {
     if (!lookup(a, out)) dataFault("blocked: a function applied outside its domain (the model stops here)");
     return out;
   }
+  // Overrides are kept sorted by argument, so a graph has one representation (as the
+  // semantics' set of pairs).
   void set(const A& a, const R& r) {
-    for (std::size_t k = 0; k < size_; ++k)
-      if (keys_[k] == a) {
-        values_[k] = r;
-        return;
-      }
+    std::size_t k = 0;
+    while (k < size_ && keys_[k] < a) ++k;
+    if (k < size_ && keys_[k] == a) {
+      values_[k] = r;
+      return;
+    }
     if (size_ == K) {
       dataFault("a function value has more overrides than its capacity (generate --seq-capacity)");
       return;
     }
-    keys_[size_] = a;
-    values_[size_++] = r;
+    for (std::size_t j = size_; j > k; --j) {
+      keys_[j] = keys_[j - 1];
+      values_[j] = values_[j - 1];
+    }
+    keys_[k] = a;
+    values_[k] = r;
+    ++size_;
   }
+  // Given by its graph alone (no lambda or function of the model underneath).
+  bool isGraph() const { return base_ == nullptr; }
+  std::size_t graphSize() const { return size_; }
+  std::tuple<A, R> pair(std::size_t k) const { return {keys_[k], values_[k]}; }
+
+  // Two graphs compare as the semantics' sets of pairs. A value with a lambda or function
+  // underneath has no finite graph here: comparing it is a data fault, not a guess.
+  friend bool operator==(const Fn& a, const Fn& b) { return comparable(a, b) && samePairs(a, b); }
+  friend bool operator!=(const Fn& a, const Fn& b) { return !(a == b); }
+  friend bool operator<(const Fn& a, const Fn& b) { return comparable(a, b) && fewerPairs(a, b); }
 
  private:
+  static bool comparable(const Fn& a, const Fn& b) {
+    if (a.isGraph() && b.isGraph()) return true;
+    dataFault("a function value given by a lambda or a function is compared: only function values given by their pairs can be");
+    return false;
+  }
+  static bool samePairs(const Fn& x, const Fn& y) {
+    if (x.size_ != y.size_) return false;
+    for (std::size_t k = 0; k < x.size_; ++k)
+      if (!(x.keys_[k] == y.keys_[k]) || !(x.values_[k] == y.values_[k])) return false;
+    return true;
+  }
+  // The pairs in order, compared lexicographically (as the semantics orders sets of pairs).
+  static bool fewerPairs(const Fn& x, const Fn& y) {
+    for (std::size_t k = 0; k < x.size_ && k < y.size_; ++k) {
+      if (x.keys_[k] < y.keys_[k]) return true;
+      if (y.keys_[k] < x.keys_[k]) return false;
+      if (x.values_[k] < y.values_[k]) return true;
+      if (y.values_[k] < x.values_[k]) return false;
+    }
+    return x.size_ < y.size_;
+  }
+
   Base base_ = nullptr;
   A keys_[K > 0 ? K : 1] = {};
   R values_[K > 0 ? K : 1] = {};
@@ -361,6 +401,8 @@ template <typename T, std::size_t N>
 void writeValue(EventText& e, const Set<T, N>& s);
 template <typename... T>
 void writeValue(EventText& e, const std::tuple<T...>& t);
+template <typename A, typename R, std::size_t K>
+void writeValue(EventText& e, const Fn<A, R, K>& f);
 
 template <typename It>
 void writeJoined(EventText& e, It from, It to) {
@@ -396,6 +438,18 @@ void writeFields(EventText& e, const First& first, const Rest&... rest) {
 template <typename... T>
 void writeValue(EventText& e, const std::tuple<T...>& t) {
   std::apply([&e](const auto&... x) { writeFields(e, x...); }, t);
+}
+// A function value as the semantics spells it: its graph `{(a, r), ...}`. One with a lambda or
+// a function underneath has no finite graph here (a data fault; the pairs known are written).
+template <typename A, typename R, std::size_t K>
+void writeValue(EventText& e, const Fn<A, R, K>& f) {
+  if (!f.isGraph()) dataFault("a function value given by a lambda or a function is written: only function values given by their pairs can be");
+  e.append("{");
+  for (std::size_t k = 0; k < f.graphSize(); ++k) {
+    if (k) e.append(", ");
+    writeValue(e, f.pair(k));
+  }
+  e.append("}");
 }
 template <typename T>
 void appendValue(EventText& e, const T& v) {
@@ -438,6 +492,8 @@ template <typename T, std::size_t N>
 bool parseText(TextSpan text, Set<T, N>& out);
 template <typename... T>
 bool parseText(TextSpan text, std::tuple<T...>& out);
+template <typename A, typename R, std::size_t K>
+bool parseText(TextSpan text, Fn<A, R, K>& out);
 
 template <typename C, std::size_t N>
 bool parseElements(TextSpan text, char open, char close, C& out) {
@@ -478,6 +534,19 @@ bool parseFields(TextSpan text, T&... fields) {
 template <typename... T>
 bool parseText(TextSpan text, std::tuple<T...>& out) {
   return std::apply([&text](auto&... x) { return parseFields(text, x...); }, out);
+}
+// A function value in a script: its graph `{(a, r), ...}`; false for two pairs with one argument.
+template <typename A, typename R, std::size_t K>
+bool parseText(TextSpan text, Fn<A, R, K>& out) {
+  Set<std::tuple<A, R>, K> pairs;
+  if (!parseText(text, pairs)) return false;
+  out = Fn<A, R, K>{};
+  for (const auto& p : pairs) {
+    R seen{};
+    if (out.lookup(std::get<0>(p), seen)) return false;
+    out.set(std::get<0>(p), std::get<1>(p));
+  }
+  return true;
 }
 template <typename T>
 bool parseScriptValue(const std::string& text, T& out) {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <set>
 
+#include "sema/rules/query.h"
 #include "semantics/members.h"
 
 namespace rc::semantics {
@@ -123,7 +124,9 @@ class Builder {
           op = od;
       }
     }
-    if (!op) return kNone;
+    // A definition with no nodes only names its signature, as a function without a body
+    // does (docs/decisions.md 11): its calls are visible events, as an undefined operation's.
+    if (!op || sema::rules::nodesOf(*static_cast<const ContainerDecl*>(op)).empty()) return kNone;
     if (auto it = opDefs_.find(op); it != opDefs_.end()) return it->second;
     opDefs_[op] = static_cast<int>(s_->defs.size());  // reserve against recursion
     int index = compileDef(*static_cast<const ContainerDecl*>(op), roboToolName(model_, *op), defined);

@@ -38,10 +38,8 @@ namespace fs = std::filesystem;
 // when one of them generates (take it off the list) or another module stops generating.
 const std::map<std::string, std::string>& knownUnsupported() {
   static const std::map<std::string, std::string> list = {
-      // With their bounds given (commandLineSets), what is left is the generator's coverage.
-      // Operations declared with `requires` and no nodes (CHTBA, NearestNeighbour): the
-      // semantics gives a defined operation without an initial junction no meaning yet.
-      {"rc2rs-examples/Harvester main::Harvester", "operation definitions without nodes"},
+      // With their bounds given (commandLineSets), what is left is the generator's coverage:
+      // none at present.
   };
   return list;
 }
@@ -261,17 +259,26 @@ std::vector<std::string> acceptedTokens(const fs::path& program, const std::vect
 // semantics has no tock there. The events before the tock that ends cycle N are what the model
 // must allow.
 std::vector<std::string> beforeMissedDeadline(const std::vector<std::string>& trace, const std::string& messages) {
-  const auto at = messages.find("missed deadline");
-  const auto line = messages.rfind("cycle ", at);
-  if (at == std::string::npos || line == std::string::npos) return trace;
-  const long cycle = std::strtol(messages.c_str() + line + 6, nullptr, 10);
-  std::vector<std::string> kept;
-  long tocks = 0;
-  for (const std::string& e : trace) {
-    if (e == "tock" && ++tocks > cycle) break;
-    kept.push_back(e);
+  // The first report of a missed deadline, of a statement or a transition ("cycle N: …: missed
+  // deadline", "… missed transition deadline (t1)").
+  std::size_t at = 0;
+  for (std::size_t from = 0; from < messages.size(); from = at + 1) {
+    at = messages.find('\n', from);
+    if (at == std::string::npos) at = messages.size();
+    const std::string line = messages.substr(from, at - from);
+    if (line.rfind("cycle ", 0) != 0 || line.find("missed") == std::string::npos ||
+        line.find("deadline") == std::string::npos)
+      continue;
+    const long cycle = std::strtol(line.c_str() + 6, nullptr, 10);
+    std::vector<std::string> kept;
+    long tocks = 0;
+    for (const std::string& e : trace) {
+      if (e == "tock" && ++tocks > cycle) break;
+      kept.push_back(e);
+    }
+    return kept;
   }
-  return kept;
+  return trace;
 }
 
 void checkCorpus(const std::string& name, int scripts, int cycles) {
@@ -334,7 +341,8 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
       ++moduleReplayed;
       if (status != 0) ++stopped;
       std::vector<std::string> trace = lines(readText(tracePath));
-      if (status == 1) trace = beforeMissedDeadline(trace, readText(outputPath));
+      // (a run may go on after a missed deadline and then stop at a fault: status 3)
+      trace = beforeMissedDeadline(trace, readText(outputPath));
       const std::string why = replayOn(*system, trace);
       replaySeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
       if (!why.empty()) {

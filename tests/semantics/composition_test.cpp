@@ -84,6 +84,31 @@ controller C {
   EXPECT_TRUE(t.count("P::C::e.in.2, P::C::f.out.1"));  // Plus(1, 2) leaves core_nat: stays 1
 }
 
+TEST(Controller, AnOperationDefinedWithoutNodesIsCalledAsAnUndefinedOne) {
+  // docs/decisions.md 11 (Harvester's CHTBA): the definition only names the signature, as a
+  // function without a body does, so its call is the visible event opCall.x and returns at once.
+  auto b = build(R"(package P
+operation op(x : nat) { }
+interface I { op(x : nat) }
+controller C {
+  event f : nat
+  opref r = op
+  stm S {
+    event b : nat
+    requires I
+    initial i
+    final f
+    transition t { from i to f action op(1) ; b!2 }
+  }
+  connection S on b to C on f
+}
+)", "P::C", false, {{"core_nat", "{0..2}"}});
+  ASSERT_TRUE(b.system) << b.errors;
+  const Set t = traces(*b.system, 4);
+  EXPECT_EQ(t, (Set{"", "P::C::opCall.1", "P::C::opCall.1, P::C::f.out.2", "P::C::opCall.1, P::C::f.out.2, P::C::terminate",
+                     "P::C::opCall.1, P::C::f.out.2, P::C::terminate, ✓"}));
+}
+
 TEST(Module, AsynchronousBufferOverwrites) {
   auto b = build(R"(package P
 interface E { event x : nat event y : nat }
