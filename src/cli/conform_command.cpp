@@ -172,6 +172,9 @@ int runConform(const ConformOptions& opt) {
   for (const auto& input : r.allowedInputs) allowed.push_back(input + ".<any value>");
   fmt::print("  the model allows there: {}{}\n", allowed.empty() ? "nothing" : fmt::format("{}", fmt::join(allowed, ", ")),
              r.allowedTruncated ? ", …" : "");
+  // A misspelt value of an allowed channel (`Loc_lft`) is closest to one the model allows.
+  if (const std::string near = sema::closest(bad.event, r.allowed); !near.empty())
+    fmt::print("  did you mean '{}'?\n", near);
   fmt::print("  configuration there{}:\n", r.statesAtEnd > 1 ? fmt::format(" (one of {} possible)", r.statesAtEnd) : "");
   for (const auto& m : r.configuration) fmt::print("    {}\n", configurationLine(m));
   return kExitModelErrors;

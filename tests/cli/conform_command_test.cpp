@@ -170,6 +170,17 @@ TEST(Conform, AnEventOfNoChannelGetsADidYouMean) {
   EXPECT_NE(prefix.output.find("did you mean 'p::C::inp'?"), std::string::npos) << prefix.output;
 }
 
+TEST(Conform, AMisspeltValueGetsTheClosestAllowedEvent) {
+  // After go.in.4 and tock the model offers out.out.5 (and tock); out.out.6 is one edit away.
+  auto near = conform("p::Count", "p::Count::go.in.4\ntock\np::Count::out.out.6\n");
+  EXPECT_EQ(near.status, 1) << near.output;
+  EXPECT_NE(near.output.find("did you mean 'p::Count::out.out.5'?"), std::string::npos) << near.output;
+  // Nothing the model allows is close to out.out.123456: no suggestion.
+  auto far = conform("p::Count", "p::Count::go.in.4\ntock\np::Count::out.out.123456\n");
+  EXPECT_EQ(far.status, 1) << far.output;
+  EXPECT_EQ(far.output.find("did you mean"), std::string::npos) << far.output;
+}
+
 TEST(Conform, UsageErrorsExitTwo) {
   EXPECT_EQ(runRobochart("conform").status, 2);
   auto missing = conform("p::Count", "", "--trace /no/such/file.trace");

@@ -61,5 +61,20 @@ TEST(GenerateCommand, SequenceCapacityIsAnOption) {
   EXPECT_NE(zero.output.find("--seq-capacity"), std::string::npos) << zero.output;
 }
 
+// An output folder that cannot be made (here under a plain file) is one error naming it, not one
+// per generated file.
+TEST(GenerateCommand, AnOutputFolderThatCannotBeMadeIsOneError) {
+  const auto dir = testRoot() / "command-blocked";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "file") << "not a folder\n";
+  const std::string out = (dir / "file" / "out").string();
+  Shell r = shell(robochart("generate " + std::string(RC_SOURCE_DIR) + "/examples/obstacle-avoidance --module OAModule -o " + out));
+  EXPECT_EQ(r.status, 2) << r.output;
+  std::size_t errors = 0;
+  for (std::size_t at = r.output.find("error:"); at != std::string::npos; at = r.output.find("error:", at + 1)) ++errors;
+  EXPECT_EQ(errors, 1u) << r.output;
+  EXPECT_NE(r.output.find(out + ": cannot create the folder"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace rc::testing
