@@ -366,7 +366,7 @@ std::string emitModuleHeader(ModulePlan& plan) {
   out += "  void sense() {\n    ch.platform->Sense();\n";
   for (ChannelPlan& ch : plan.channels)
     if (ch.input)
-      out += "    {\n      " + componentType(plan, ch) + " value{};\n      ch.in_" + ch.id + ".newCycle();\n      ch.in_" + ch.id +
+      out += "    {\n      " + componentType(plan, ch) + " value{};\n      ch.in_" + ch.id +
              ".answer(ch.platform->poll_" + identifier(ch.shortName) + "(value), value);\n    }\n";
   out += "  }\n\n";
   out += "  // Execute: every machine moves until none can without new input or time passing (the first\n"

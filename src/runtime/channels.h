@@ -39,15 +39,14 @@ class OnePlaceBuffer {
 template <typename T>
 class PlatformInput : public OnePlaceBuffer<T> {
  public:
-  // Sense: a new cycle, the platform may have something again.
-  void newCycle() { refused_ = false; }
   bool mayAsk() const { return !refused_ && !this->full(); }
   // A value is waiting or the platform may still report one this cycle.
   bool pending() const { return this->full() || !refused_; }
-  // The answer of a poll: the value it gave, or none.
+  // The answer of a poll: the value it gave, or none. The platform is asked only by Sense (the
+  // first poll of a cycle) or when it may be (`mayAsk`), so the answer sets the refusal flag.
   void answer(bool given, const T& v) {
+    refused_ = !given;
     if (given) this->put(v);
-    else refused_ = true;
   }
 
  private:
