@@ -88,6 +88,7 @@ int runConform(const ConformOptions& opt) {
   BuildRequest request;
   request.element = target;
   request.timed = true;  // recorded traces count cycles with tock
+  request.replay = true;
   request.sets = *sets;
   request.roots = rootFolders(opt.paths);
   request.domain = opt.types == "exact" ? semantics::DomainKind::Finite : semantics::DomainKind::Concrete;

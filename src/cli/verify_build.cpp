@@ -45,6 +45,7 @@ BuiltSystem buildElementSystem(const sema::Project& project, const BuildRequest&
   options.timed = request.timed;
   options.observedClock = request.observedClock;
   options.visibleStates = request.visibleStates;
+  options.replay = request.replay;
   DiagnosticEngine buildDiags;
   built.system = semantics::buildSystem(project.model, *request.element, *built.instantiation, options, buildDiags);
   collect(project.sources, buildDiags, built);

@@ -24,6 +24,7 @@ struct BuildRequest {
   // Finite for checking; Concrete (unbounded integers, doubles) for replaying recorded traces.
   semantics::DomainKind domain = semantics::DomainKind::Finite;
   bool visibleStates = false;  // VS_O__: `…::S::entered` events visible
+  bool replay = false;         // SystemOptions::replay (conform)
 };
 
 struct BuiltSystem {

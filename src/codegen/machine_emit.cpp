@@ -723,6 +723,8 @@ class DefEmitter {
               break;
             }
             case Binding::Kind::AsyncSend:
+            case Binding::Kind::Discard:
+            case Binding::Kind::Blocked:
               break;
           }
         }
@@ -750,6 +752,7 @@ class DefEmitter {
               any = true;
               break;
             case Binding::Kind::Hidden:
+            case Binding::Kind::Discard:  // into a buffer no machine reads
               out += "    return true;\n";
               any = true;
               break;
@@ -760,6 +763,7 @@ class DefEmitter {
               syncSend = true;
               break;
             case Binding::Kind::AsyncReceive:
+            case Binding::Kind::Blocked:
               break;
           }
           if (any) break;

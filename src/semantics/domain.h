@@ -91,9 +91,18 @@ class ValueDomain {
   // Position of `v` in carrier(type) (for event numbering), or -1.
   std::int64_t indexInCarrier(const sema::Type* type, const Value& v) const;
 
+  // The element of carrier(type) equal to `v` (compare() == 0), or nullopt when there is none,
+  // decided in the finite domain without building the carrier, so that an input whose value
+  // comes from a peer, a buffer or a replayed event is judged as if its type had been
+  // enumerated even when the carrier is too large to build. In the concrete domain, for a type
+  // without a carrier, `v` itself (any value is offered). `error` is set (and nullopt
+  // returned) when the type has no carrier at all (an enumeration literal with parameters).
+  std::optional<Value> memberOf(const sema::Type* type, const Value& v, std::string* error) const;
+
  private:
   bool build(const sema::Type* type, std::size_t limit, std::vector<Value>& out,
              std::string& error) const;
+  std::optional<Value> finiteMember(const sema::Type* type, const Value& v, std::string* error) const;
 
   DomainKind kind_;
   Bounds bounds_;

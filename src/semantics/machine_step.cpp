@@ -204,11 +204,37 @@ const std::vector<Value>* MachineStepper::carrierOf(const sema::Type* t, SourceR
 }
 
 bool MachineStepper::deferInputsOf(const sema::Type* t) const {
+  if (setup_.deferInputs) return true;
   const ValueDomain& domain = setup_.instantiation->domain();
   return domain.kind() == DomainKind::Concrete && domain.carrier(t, nullptr) == nullptr;
 }
 
-bool MachineStepper::completeInput(Config& next, int instance, const LocalMove& move, const Value& value) {
+const std::vector<Value>* MachineStepper::inputValues(const LocalMove& move) {
+  const MachineEvent& event = (*setup_.defs)[move.def]->events[move.index];
+  const ValueDomain& domain = setup_.instantiation->domain();
+  if (domain.kind() == DomainKind::Concrete) return domain.carrier(event.type, nullptr);
+  std::string err;
+  const auto* values = domain.carrier(event.type, &err);
+  if (!values)
+    fail("cannot decide: the model chooses a value of " + sema::typeToString(event.type) + " for its input '" +
+             event.name + "' (nothing sends it one), and the values cannot be enumerated: " + err,
+         event.decl ? event.decl->range : SourceRange{});
+  return values;
+}
+
+bool MachineStepper::completeInput(Config& next, int instance, const LocalMove& move, const Value& offered) {
+  // The value must be one the input would have been offered had its type been enumerated,
+  // and the input takes that element of the carrier (compare() equates 1.0 with 1).
+  std::string err;
+  const std::optional<Value> member =
+      setup_.instantiation->domain().memberOf((*setup_.defs)[move.def]->events[move.index].type, offered, &err);
+  if (!err.empty()) {
+    const MachineEvent& event = (*setup_.defs)[move.def]->events[move.index];
+    fail("cannot enumerate the values of " + sema::typeToString(event.type) + ": " + err,
+         event.decl ? event.decl->range : SourceRange{});
+  }
+  if (!member) return false;
+  const Value& value = *member;
   Frame& f = top(next, instance);
   const MachineDef& def = defOf(f);
   switch (move.deferred) {

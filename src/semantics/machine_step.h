@@ -58,6 +58,10 @@ struct StepperSetup {
   std::map<const ast::Decl*, const ast::Decl*> constantAliases;
   // Per instance: the reference (`sref`) it was created from, or null.
   std::vector<const ast::Decl*> instanceReferences;
+  // Replay (SystemOptions::replay): every typed input is offered once, deferred, and the
+  // system completes it with the value that is there (a peer's output, a buffer, the replayed
+  // event) or, where the model itself chooses, with each value of the type (inputValues).
+  bool deferInputs = false;
 };
 
 class MachineStepper {
@@ -92,6 +96,12 @@ class MachineStepper {
   // Completes a deferred input move with `value` (assigns the input variable, then goes on as
   // the move would have); false when the value cannot be taken (outside the variable's type).
   bool completeInput(Config& next, int instance, const LocalMove& move, const Value& value);
+
+  // The values a deferred input can take where nothing gives it one (a hidden or unconnected
+  // event: the model chooses; a visible input of an enumerable type: the environment does):
+  // the carrier of the event's type. Null when the type has none — silently in the concrete
+  // domain (such inputs are not followed, as before), with error() set in the finite one.
+  const std::vector<Value>* inputValues(const LocalMove& move);
 
   // Can the instance let one time unit pass? (Maximal progress over τ is the system's rule.)
   bool canTock(const Config& c, int instance);

@@ -146,6 +146,7 @@ class System final : public RoboChartSystem {
     setup.timed = options_.timed;
     setup.sharedSlots = s_->sharedSlots;
     setup.visibleStates = options_.visibleStates;
+    setup.deferInputs = options_.replay;
     // Left empty when no write is visible: the stepper then skips the check on every assignment.
     if (std::any_of(s_->setChannels.begin(), s_->setChannels.end(), [](int ch) { return ch != kNone; }))
       for (int ch : s_->setChannels) setup.visibleSlots.push_back(ch != kNone);
@@ -289,7 +290,8 @@ std::optional<Value> System::replayValue(int channel) const {
   if (replay_.empty() || c.components.size() != 1) return std::nullopt;
   std::string prefix = c.name + (c.directional ? ".in." : ".");
   if (replay_.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
-  return parseEventValue(std::string_view(replay_).substr(prefix.size()), c.components[0], inst_.model(), true);
+  return parseEventValue(std::string_view(replay_).substr(prefix.size()), c.components[0], inst_.model(),
+                         inst_.domain().kind() == DomainKind::Concrete);
 }
 
 const std::vector<Binding>* System::bindingsOf(int instance, const LocalMove& m) {
@@ -371,13 +373,37 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
   // reads, from the output of the instance it synchronises with (each pair once, from the
   // lower-numbered instance: here when that is the reader, in emitMove when it is the sender),
   // or from the event being replayed.
+  // Where nothing gives the value (a hidden or unconnected input: the model chooses; a visible
+  // input on a channel with enumerated events: the environment does) each value of the type is
+  // taken, as when the input was not deferred; `channel` kNone: the move is τ.
+  auto emitEachValue = [&](int i, const LocalMove& m, const Config& next, int channel) {
+    const auto* values = stepper_.inputValues(m);
+    if (!values) return;
+    for (const Value& v : *values) {
+      deferredNext_ = next;
+      if (!stepper_.completeInput(deferredNext_, i, m, v)) continue;
+      if (channel == kNone) {
+        emitLocal(check::kTau, i, deferredNext_);
+        continue;
+      }
+      const std::uint32_t id = eventId(channel, false, v);
+      if (id != UINT32_MAX) emitLocal(id, i, deferredNext_);
+    }
+  };
   auto emitDeferred = [&](int i, const LocalMove& m, const Config& next) {
     const auto* bindings = bindingsOf(i, m);
-    if (!bindings) return;
+    if (!bindings || bindings->empty()) {
+      emitEachValue(i, m, next, kNone);
+      return;
+    }
     for (const Binding& b : *bindings) {
       std::optional<Value> value;
       switch (b.kind) {
         case Binding::Kind::Visible:
+          if (!s_->channels[b.channel].dynamic) {
+            emitEachValue(i, m, next, b.channel);
+            break;
+          }
           value = replayValue(b.channel);
           if (!value) {
             const Channel& ch = s_->channels[b.channel];
@@ -400,7 +426,10 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
           }
           break;
         }
-        default: break;  // hidden or unconnected: a value from nowhere cannot be replayed
+        case Binding::Kind::Hidden:
+          emitEachValue(i, m, next, kNone);
+          break;
+        default: break;
       }
       if (!value) continue;
       deferredNext_ = next;
@@ -493,6 +522,11 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
               std::swap(next.buffers[b.buffer], bufferSave_);
               break;
             }
+            case Binding::Kind::Discard:
+              if (m.out) emitLocal(check::kTau, i, next);
+              break;
+            case Binding::Kind::Blocked:
+              break;
             case Binding::Kind::AsyncReceive: {
               if (m.out || !c.buffers[b.buffer] || *c.buffers[b.buffer] != m.value) break;
               std::swap(next.buffers[b.buffer], bufferSave_);
@@ -644,7 +678,8 @@ bool System::isEntered(std::string_view state, const ast::Decl* node) const {
 std::unique_ptr<RoboChartSystem> buildSystem(const sema::Model& model, const ast::Decl& element,
                                              const Instantiation& instantiation,
                                              const SystemOptions& options, DiagnosticEngine& diags) {
-  auto structure = buildStructure(model, element, instantiation, options.timed, diags, options.visibleStates);
+  auto structure =
+      buildStructure(model, element, instantiation, options.timed, diags, options.visibleStates, options.replay);
   if (!structure) return nullptr;
   return std::make_unique<System>(element, std::move(structure), instantiation, options);
 }

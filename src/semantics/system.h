@@ -25,6 +25,12 @@ struct SystemOptions {
   // event `pkg::Stm::S::entered` (nested states `…::S::T::entered`), once the state's entry
   // action and its inner initial state's are done (semantics.md §4.2), innermost first.
   bool visibleStates = false;
+  // For replaying traces (`robochart conform`), not for checking: inputs are offered once and
+  // completed with the value a peer, a buffer or the replayed event gives (each value of the
+  // type only where the model or its environment chooses one), and a channel whose carrier is
+  // too large to enumerate gets event ids as its events occur. The traces are the same; the
+  // τ-closures are smaller, and models with huge types can be replayed.
+  bool replay = false;
 };
 
 // The configuration of one machine (or operation frame) in a state, for counter-examples,

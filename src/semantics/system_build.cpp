@@ -44,6 +44,7 @@ struct Endpoint {
 class Builder {
  public:
   bool visibleStates = false;  // SystemOptions::visibleStates
+  bool replay = false;         // SystemOptions::replay: channels too large to enumerate are dynamic
   Builder(const sema::Model& m, const Instantiation& inst, bool timed, DiagnosticEngine& diags)
       : model_(m), inst_(inst), timed_(timed), diags_(diags), s_(std::make_unique<Structure>()) {}
 
@@ -354,7 +355,20 @@ class Builder {
         const auto& b = boundaries[tc->second];
         auto ai = a.find(cn->fromEvent.text);
         auto bi = b.find(cn->toEvent.text);
-        if (ai == a.end() || bi == b.end()) continue;  // no machine uses it: nothing happens
+        if (ai == a.end() || bi == b.end()) {
+          // One controller never takes part: RoboTool's module synchronises the whole channel
+          // of both controllers with the buffer (or with each other), so the other side's
+          // machines cannot use the event — except that an output into a buffer goes through.
+          // (Left unbound, their inputs would take any value, as unconnected ones do.)
+          if (ai != a.end())
+            for (const auto& [i, e] : ai->second)
+              s_->instances[i].events[e].push_back(
+                  Binding{cn->async ? Binding::Kind::Discard : Binding::Kind::Blocked, kNone, kNone, {}, kNone});
+          if (bi != b.end())
+            for (const auto& [j, f] : bi->second)
+              s_->instances[j].events[f].push_back(Binding{Binding::Kind::Blocked, kNone, kNone, {}, kNone});
+          continue;
+        }
         for (const auto& [i, e] : ai->second)
           for (const auto& [j, f] : bi->second)
             connect(i, e, j, f, cn->async, prefix_ + "::" + cn->name.text);
@@ -478,7 +492,7 @@ class Builder {
       std::uint64_t count = c.directional ? 2 : 1;
       c.radix.clear();
       c.dynamic = false;
-      if (inst_.domain().kind() == DomainKind::Concrete)
+      if (inst_.domain().kind() == DomainKind::Concrete || replay)
         for (const sema::Type* t : c.components) c.dynamic = c.dynamic || !inst_.domain().carrier(t, nullptr);
       if (c.dynamic) {
         c.base = static_cast<std::uint32_t>(next);
@@ -526,9 +540,10 @@ class Builder {
 
 std::unique_ptr<Structure> buildStructure(const sema::Model& model, const Decl& element,
                                           const Instantiation& instantiation, bool timed,
-                                          DiagnosticEngine& diags, bool visibleStates) {
+                                          DiagnosticEngine& diags, bool visibleStates, bool replay) {
   Builder b(model, instantiation, timed, diags);
   b.visibleStates = visibleStates;
+  b.replay = replay;
   return b.run(element);
 }
 

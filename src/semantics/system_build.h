@@ -22,13 +22,17 @@ struct Channel {
   std::vector<std::size_t> radix;          // carrier size per component
   std::uint32_t base = 0;                  // first event id
   std::uint32_t count = 0;
-  // Concrete domain: some component has no enumerable carrier, so the channel's events get
-  // ids as they occur (System::eventId), not a block of `count` ids from `base`.
+  // Concrete domain, or a replay (SystemOptions::replay): some component has no enumerable
+  // carrier (infinite, or too large), so the channel's events get ids as they occur
+  // (System::eventId), not a block of `count` ids from `base`.
   bool dynamic = false;
 };
 
 struct Binding {
-  enum class Kind { Visible, Hidden, Sync, AsyncSend, AsyncReceive } kind = Kind::Hidden;
+  // Blocked: the event is connected to a controller none of whose machines uses it, so it never
+  // happens (the module synchronises it with that controller or the buffer, which never takes
+  // part). Discard: an output into a buffer that controller never reads — it goes through.
+  enum class Kind { Visible, Hidden, Sync, AsyncSend, AsyncReceive, Blocked, Discard } kind = Kind::Hidden;
   int channel = kNone;       // Visible
   int peer = kNone;          // Sync: the other instance
   std::string peerEvent;     // Sync: the other instance's event name
@@ -73,7 +77,8 @@ struct Structure {
 // Null after a diagnostic.
 std::unique_ptr<Structure> buildStructure(const sema::Model& model, const ast::Decl& element,
                                           const Instantiation& instantiation, bool timed,
-                                          DiagnosticEngine& diags, bool visibleStates = false);
+                                          DiagnosticEngine& diags, bool visibleStates = false,
+                                          bool replay = false);
 
 // RoboTool's spelling of an element's name: the package `a::b` as `a_b`, then `::Name`.
 std::string roboToolName(const sema::Model& model, const ast::Decl& element);

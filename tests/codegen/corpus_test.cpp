@@ -300,6 +300,7 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
     ASSERT_TRUE(inst) << m.key;
     semantics::SystemOptions options;
     options.timed = true;
+    options.replay = true;  // as conform builds it
     auto system = semantics::buildSystem(m.project->model, *m.module, *inst, options, diags);
     ASSERT_TRUE(system) << m.key;
 

@@ -50,6 +50,7 @@ inline std::string replayTrace(const sema::Model& model, const ast::Decl& module
   if (!inst) return "cannot instantiate the model";
   semantics::SystemOptions options;
   options.timed = true;
+  options.replay = true;  // as conform builds it
   auto system = semantics::buildSystem(model, module, *inst, options, diags);
   if (!system) return "cannot build the semantics";
   return replayOn(*system, trace);
