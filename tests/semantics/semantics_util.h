@@ -31,8 +31,9 @@ inline const ast::Decl* findElement(const sema::Model& m, const std::string& qua
   return nullptr;
 }
 
+// `replay`: the system conform builds (SystemOptions::replay), not the checker's.
 inline Built build(const std::string& rct, const std::string& element, bool timed,
-                   std::vector<std::pair<std::string, std::string>> sets = {}) {
+                   std::vector<std::pair<std::string, std::string>> sets = {}, bool replay = false) {
   Built b;
   b.project = sema::checkBuffers({{"model.rct", rct}});
   auto render = [&] {
@@ -58,6 +59,7 @@ inline Built build(const std::string& rct, const std::string& element, bool time
   }
   SystemOptions opts;
   opts.timed = timed;
+  opts.replay = replay;
   b.system = buildSystem(b.project->model, *decl, *b.instantiation, opts, b.project->diags);
   if (!b.system) render();
   return b;
