@@ -51,13 +51,9 @@ const std::map<std::string, std::string>& knownUnsupported() {
 // replayed. The test fails when one of them is not a module that generates.
 const std::map<std::string, std::string>& notReplayed() {
   static const std::map<std::string, std::string> list = {
-      {"navigation-case-study/RoboChart Turtlebot::Turtlebot",
-       "the program reports a livelock in its first cycle (its functions are the skeleton's defaults), and "
-       "the exact replay of even the empty trace does not finish within minutes, so whether the model "
-       "livelocks there too is not checked"},
-      {"laptop-refurbishing-case-study/RoboChart ScrewDetection::ScrewDetection",
-       "the finite semantics cannot enumerate its sequence types at these bounds (the carrier of "
-       "Seq(Seq(nat * nat * nat)) has more than 65536 values): conform says it cannot decide"},
+      // None today. (The MAPE-K case studies, Turtlebot and ScrewDetection, replay since the
+      // replay completes internal inputs with the value sent instead of enumerating their huge
+      // types; both livelock in their first cycle, in the model as in the program.)
   };
   return list;
 }
