@@ -146,6 +146,62 @@ TEST(Domain, CarrierOrderIndexAndMembership) {
   for (const Value& v : *d.carrier(t.rec, nullptr)) EXPECT_TRUE(d.contains(t.rec, v));
 }
 
+// memberOf decides carrier membership without building the carrier (replayed inputs): over the
+// carriers of larger bounds, it must say yes exactly for the elements of the default carrier,
+// and give that element back.
+TEST(Domain, MembershipWithoutTheCarrierIsCarrierMembership) {
+  Types t;
+  const sema::Model& m = t.f.project->model;
+  const ValueDomain small(DomainKind::Finite, Bounds{}, m);
+  Bounds wide;
+  wide.natMax = 3;
+  wide.intMin = wide.realMin = -3;
+  wide.intMax = wide.realMax = 3;
+  wide.seqMaxLength = 3;
+  wide.givenTypeSize = 3;
+  wide.stringChars = "abc";
+  const ValueDomain large(DomainKind::Finite, wide, m);
+  auto& tt = t.tt;
+  const std::vector<const sema::Type*> types = {
+      tt.nat(), tt.integer(), tt.real(), tt.boolean(), t.loc, t.given, t.rec, tt.string(),
+      tt.product({tt.nat(), t.loc}), tt.setOf(tt.nat()), tt.seqOf(tt.nat()), tt.seqOf(tt.seqOf(tt.boolean())),
+      tt.setOf(t.rec), tt.relation(tt.boolean(), t.loc), tt.function(tt.boolean(), t.loc),
+      tt.function(tt.nat(), tt.boolean())};
+  for (const sema::Type* type : types) {
+    const auto* inside = small.carrier(type, nullptr);
+    const auto* candidates = large.carrier(type, nullptr);
+    ASSERT_TRUE(inside && candidates) << sema::typeToString(type);
+    std::size_t members = 0;
+    for (const Value& v : *candidates) {
+      std::string error;
+      const auto member = small.memberOf(type, v, &error);
+      EXPECT_TRUE(error.empty()) << error;
+      const std::int64_t index = small.indexInCarrier(type, v);
+      ASSERT_EQ(member.has_value(), index >= 0) << sema::typeToString(type) << " " << toSourceString(v);
+      if (!member) continue;
+      ++members;
+      const Value& element = (*inside)[static_cast<std::size_t>(index)];
+      EXPECT_EQ(*member, element);
+      EXPECT_EQ(member->kind, element.kind);
+      EXPECT_EQ(member->i, element.i);  // the string flag, as the carrier sets it
+    }
+    EXPECT_EQ(members, inside->size()) << sema::typeToString(type);
+  }
+  // compare() equates 1.0 with 1: the member is the carrier's integer.
+  auto one = small.memberOf(tt.real(), Value::real(1.0), nullptr);
+  ASSERT_TRUE(one);
+  EXPECT_EQ(one->kind, ValueKind::Int);
+  EXPECT_FALSE(small.memberOf(tt.real(), Value::real(0.5), nullptr));
+  // No carrier at all: an error, not a verdict.
+  std::string error;
+  EXPECT_FALSE(small.memberOf(tt.typeVar("X"), Value::integer(0), &error));
+  EXPECT_FALSE(error.empty());
+  // Concrete: types without a carrier take any value; the others are checked.
+  const ValueDomain concrete(DomainKind::Concrete, Bounds{}, m);
+  EXPECT_TRUE(concrete.memberOf(tt.seqOf(tt.nat()), Value::seq({Value::integer(7)}), nullptr));
+  EXPECT_FALSE(concrete.memberOf(tt.boolean(), Value::integer(0), nullptr));
+}
+
 TEST(Values, EventAndSourceSpellings) {
   Types t;
   const auto& model = t.f.project->model;
