@@ -753,7 +753,7 @@ class DefEmitter {
               break;
             case Binding::Kind::Hidden:
             case Binding::Kind::Discard:  // into a buffer no machine reads
-              out += "    return true;\n";
+              out += "    (void)value;\n    return true;\n";
               any = true;
               break;
             case Binding::Kind::Sync:
