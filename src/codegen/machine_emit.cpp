@@ -730,6 +730,8 @@ class DefEmitter {
               break;
             }
             case Binding::Kind::AsyncSend:
+            case Binding::Kind::Discard:
+            case Binding::Kind::Blocked:
               break;
           }
         }
@@ -757,7 +759,8 @@ class DefEmitter {
               any = true;
               break;
             case Binding::Kind::Hidden:
-              out += "    return true;\n";
+            case Binding::Kind::Discard:  // into a buffer no machine reads
+              out += "    (void)value;\n    return true;\n";
               any = true;
               break;
             case Binding::Kind::Sync:
@@ -767,6 +770,7 @@ class DefEmitter {
               syncSend = true;
               break;
             case Binding::Kind::AsyncReceive:
+            case Binding::Kind::Blocked:
               break;
           }
           if (any) break;
