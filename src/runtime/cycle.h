@@ -6,6 +6,7 @@
 // passing), Actuate, then `tock` is recorded and clocks advance.
 #pragma once
 
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -45,21 +46,36 @@ inline bool parseRunOptions(int argc, char** argv, RunOptions& o, bool& exitNow)
   exitNow = false;
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
-    auto number = [&](std::uint64_t& out) {
-      if (i + 1 >= argc) return false;
+    // A whole number of at least `least`: strtoull alone would take "-5" as a huge number.
+    auto number = [&](std::uint64_t& out, std::uint64_t least) {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s: %s needs a number\n", argv[0], a);
+        return false;
+      }
+      const char* v = argv[++i];
       char* end = nullptr;
-      out = std::strtoull(argv[++i], &end, 10);
-      return end && *end == '\0';
+      errno = 0;
+      const unsigned long long n = std::strtoull(v, &end, 10);
+      if (*v < '0' || *v > '9' || !end || *end != '\0' || errno == ERANGE || n < least) {
+        std::fprintf(stderr, "%s: %s '%s': give a whole number%s\n", argv[0], a, v,
+                     least > 0 ? " of at least 1" : "");
+        return false;
+      }
+      out = n;
+      return true;
     };
     auto text = [&](const char*& out) {
-      if (i + 1 >= argc) return false;
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s: %s needs a file name\n", argv[0], a);
+        return false;
+      }
       out = argv[++i];
       return true;
     };
     bool ok = true;
-    if (std::strcmp(a, "--cycles") == 0) ok = number(o.cycles);
-    else if (std::strcmp(a, "--cycle-ms") == 0) ok = number(o.cycleMillis);
-    else if (std::strcmp(a, "--max-steps") == 0) ok = number(o.maxSteps);
+    if (std::strcmp(a, "--cycles") == 0) ok = number(o.cycles, 1);
+    else if (std::strcmp(a, "--cycle-ms") == 0) ok = number(o.cycleMillis, 0);
+    else if (std::strcmp(a, "--max-steps") == 0) ok = number(o.maxSteps, 1);
     else if (std::strcmp(a, "--script") == 0) ok = text(o.script);
     else if (std::strcmp(a, "--trace") == 0) ok = text(o.trace);
     else if (std::strcmp(a, "--fast") == 0) o.fast = true;
@@ -69,10 +85,10 @@ inline bool parseRunOptions(int argc, char** argv, RunOptions& o, bool& exitNow)
       exitNow = true;
       return true;
     } else {
+      std::fprintf(stderr, "%s: unknown option '%s'\n", argv[0], a);
       ok = false;
     }
     if (!ok) {
-      std::fprintf(stderr, "%s: bad option '%s'\n", argv[0], a);
       printUsage(argv[0]);
       return false;
     }

@@ -50,6 +50,28 @@ TEST(ObstacleAvoidance, TracesAreTracesOfTheModel) {
   EXPECT_EQ(replayTrace(p.project->model, *p.module, p.sets, r.trace), "");
 }
 
+// The program's own options: a negative, non-numeric or zero count is refused with the option and
+// the value named (strtoull alone would read "-5" as 2^64 - 5 milliseconds per cycle).
+TEST(ObstacleAvoidance, BadProgramOptionsAreRefusedByName) {
+  const BuiltProject& p = obstacleAvoidance();
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  for (const char* bad : {"--cycle-ms -5", "--cycles abc", "--cycles 0", "--max-steps 0", "--cycles 99999999999999999999"}) {
+    Shell r = shell(p.program.string() + " --fast " + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+    const std::string option(bad, std::string(bad).find(' '));
+    EXPECT_NE(r.output.find(option + " '"), std::string::npos) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("give a whole number"), std::string::npos) << bad << ": " << r.output;
+  }
+  Shell missing = shell(p.program.string() + " --trace");
+  EXPECT_EQ(missing.status, 2) << missing.output;
+  EXPECT_NE(missing.output.find("--trace needs a file name"), std::string::npos) << missing.output;
+  Shell unknown = shell(p.program.string() + " --bogus");
+  EXPECT_EQ(unknown.status, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("unknown option '--bogus'"), std::string::npos) << unknown.output;
+  Shell zeroWait = shell(p.program.string() + " --cycle-ms 0 --cycles 2");
+  EXPECT_EQ(zeroWait.status, 0) << zeroWait.output;
+}
+
 TEST(ObstacleAvoidance, ReplayRejectsATraceTheModelCannotDo) {
   // The checker used by the other tests must be able to fail.
   const BuiltProject& p = obstacleAvoidance();
