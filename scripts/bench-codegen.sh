@@ -112,7 +112,7 @@ if shutil.which("valgrind"):
     counts = {}
     for v in variants + ["platform"]:
         program = os.path.join(build, "bench", f"bench_codegen_size_{v}")
-        run = "runPlatformOnly" if v == "platform" else "run" + v[0].upper() + v[1:]
+        run = "run" + v[0].upper() + v[1:]
         with tempfile.TemporaryDirectory() as tmp:
             done = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={tmp}/out",
                                    f"--toggle-collect=rc::bench::{run}*", program], capture_output=True, text=True)

@@ -66,7 +66,7 @@ void runVariant(benchmark::State& state) {
 BENCHMARK_TEMPLATE(runVariant, runGenerated)->Name("BM_Movement/generated");
 BENCHMARK_TEMPLATE(runVariant, runSwitch)->Name("BM_Movement/switch");
 BENCHMARK_TEMPLATE(runVariant, runStatechart)->Name("BM_Movement/statechart");
-BENCHMARK_TEMPLATE(runVariant, runPlatformOnly)->Name("BM_Movement/platform");
+BENCHMARK_TEMPLATE(runVariant, runPlatform)->Name("BM_Movement/platform");
 
 }  // namespace
 

@@ -15,6 +15,6 @@ CallLog runSwitch(const std::vector<Mission>& missions);      // hand-written en
 CallLog runStatechart(const std::vector<Mission>& missions);  // Boost.Statechart (statechart_movement.cpp)
 // Only the platform calls every variant makes each cycle, on every cycle of every mission
 // (platform_only_movement.cpp): the floor under all three, not a fourth implementation.
-CallLog runPlatformOnly(const std::vector<Mission>& missions);
+CallLog runPlatform(const std::vector<Mission>& missions);
 
 }  // namespace rc::bench

@@ -33,7 +33,7 @@ class PlatformOnly {
 
 }  // namespace
 
-CallLog runPlatformOnly(const std::vector<Mission>& missions) {
+CallLog runPlatform(const std::vector<Mission>& missions) {
   CallLog log;
   PlatformCore core(log);
   CountingPlatform platform(core);

@@ -2,6 +2,7 @@
 // so a rebuild recompiles nothing that did not change), the user's files only when absent.
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "codegen/codegen.h"
@@ -12,25 +13,23 @@ namespace fs = std::filesystem;
 
 bool writeProject(const GeneratedProject& project, const std::string& dir, std::vector<std::string>& written,
                   std::vector<std::string>& kept, std::vector<std::string>& errors) {
-  std::vector<fs::path> failedFolders;  // each folder that cannot be made is reported once
+  // The output folder first: when it cannot be made, that is the one error to report (not one
+  // per file under it).
+  std::error_code made;
+  fs::create_directories(dir, made);
+  if (made) {
+    errors.push_back(dir + ": cannot create the folder: " + made.message() +
+                     " (check the path and that you may write there)");
+    return false;
+  }
+  std::set<fs::path> failedFolders;
   for (const GeneratedFile& f : project.files) {
     fs::path path = fs::path(f.path).is_absolute() ? fs::path(f.path) : fs::path(dir) / f.path;
     std::error_code ec;
-    const fs::path folder = path.parent_path();
-    bool underFailed = false;
-    for (const fs::path& bad : failedFolders) {
-      const auto rel = folder.lexically_relative(bad);
-      underFailed = underFailed || (!rel.empty() && *rel.begin() != "..");
-    }
-    if (underFailed) continue;
-    fs::create_directories(folder, ec);
+    fs::create_directories(path.parent_path(), ec);
     if (ec) {
-      // The highest folder that is missing is the one to name (the output folder itself, often).
-      fs::path missing = folder;
-      while (missing.has_parent_path() && missing.parent_path() != missing && !fs::exists(missing.parent_path()))
-        missing = missing.parent_path();
-      failedFolders.push_back(missing);
-      errors.push_back(missing.string() + ": cannot create the folder: " + ec.message() + " (check the path and that you may write there)");
+      if (failedFolders.insert(path.parent_path()).second)
+        errors.push_back(path.parent_path().string() + ": cannot create the folder: " + ec.message());
       continue;
     }
     const bool exists = fs::exists(path, ec);
