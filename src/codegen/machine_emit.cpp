@@ -134,6 +134,7 @@ class DefEmitter {
   void emitTables(std::string& out) {
     std::vector<int> sync;
     for (std::size_t e = 0; e < def_.events.size(); ++e) sync.push_back(syncConnection(static_cast<int>(e)));
+    lean_ = std::all_of(sync.begin(), sync.end(), [](int c) { return c < 0; });
     emitDefTables(def_, cls_, sync, out);
   }
 
@@ -396,7 +397,9 @@ class DefEmitter {
     return out;
   }
 
-  // FrameRules::beginFire for transition t, with its resets and depths known.
+  // FrameRules::beginFire for transition t, with its resets and depths known. Lean (see `lean_`):
+  // the frame's position is not written here but where the fire hands over or ends, and the
+  // depth to enter from is the local `ed`.
   std::string beginFireCode(const Transition& tr, int t) {
     std::string out;
     for (int slot : tr.resets)
@@ -407,16 +410,24 @@ class DefEmitter {
       for (int k = def_.nodes[tr.source].depth; k < def_.maxDepth; ++k) out += "    during_[" + str(k) + "] = robochart::Thread{};\n";
     for (int k = 0; k < def_.deadlineSlots; ++k) out += "    deadlines_[" + str(k) + "] = 0;\n";
     const std::string depth = str(def_.nodes[tr.target].depth);
+    if (lean_) {
+      out += "    [[maybe_unused]] const int ed = mode_ == robochart::Mode::Stable ? " + depth + " : std::min(enterDepth_, " + depth + ");\n";
+      return out;
+    }
     out += "    enterDepth_ = mode_ == robochart::Mode::Stable ? " + depth + " : std::min(enterDepth_, " + depth + ");\n";
     out += "    mode_ = robochart::Mode::Exiting;\n    transition_ = " + str(t) + ";\n    exiting_ = leaf_;\n    main_ = robochart::Thread{};\n";
     return out;
   }
 
   // FrameRules::becomeStable with `node` the new leaf, then the runner's settle of a stable frame
-  // (each during thread started here moves past an End or starts its wait).
+  // (each during thread started here moves past an End or starts its wait). Lean: main_,
+  // transition_ and exiting_ are still clear (a fire starts from a stable frame or a pseudo-state,
+  // where they are), and the depth entered from is `ed`.
   std::string becomeStableCode(int node) {
-    std::string out = "    mode_ = robochart::Mode::Stable;\n    main_ = robochart::Thread{};\n    transition_ = robochart::kNone;\n"
-                      "    exiting_ = robochart::kNone;\n    transitionDeadlineReported_ = false;\n";
+    std::string out = lean_ ? "    mode_ = robochart::Mode::Stable;\n    transitionDeadlineReported_ = false;\n"
+                            : "    mode_ = robochart::Mode::Stable;\n    main_ = robochart::Thread{};\n    transition_ = robochart::kNone;\n"
+                              "    exiting_ = robochart::kNone;\n    transitionDeadlineReported_ = false;\n";
+    const std::string entered = lean_ ? "ed" : "enterDepth_";
     for (int n = node; n != kNone; n = def_.nodes[n].parent) {
       const Node& nd = def_.nodes[n];
       const std::string d = str(nd.depth);
@@ -425,9 +436,16 @@ class DefEmitter {
         started += "      during_[" + d + "] = robochart::Thread{" + str(nd.during) + ", 0};\n" +
                    (nd.during != kNone ? "      robochart::FrameRules::normalizeDuring(*this, " + d + ");\n" : "");
       if (def_.usesSinceEntry) started += "      entryClocks_[" + d + "] = 0;\n";
-      if (!started.empty()) out += "    if (" + d + " >= enterDepth_) {\n" + started + "    }\n";
+      if (!started.empty()) out += "    if (" + d + " >= " + entered + ") {\n" + started + "    }\n";
     }
     return out + "    enterDepth_ = 0;\n";
+  }
+
+  // Where a lean fire that hands over in an exit action puts the frame (nothing more when not lean:
+  // beginFire wrote the rest).
+  std::string exitingAt(int t, const std::string& node) const {
+    if (!lean_) return "exiting_ = " + node + "; ";
+    return "mode_ = robochart::Mode::Exiting; transition_ = " + str(t) + "; exiting_ = " + node + "; enterDepth_ = ed; ";
   }
 
   bool inSubtree(int node, int root) const {
@@ -456,7 +474,7 @@ class DefEmitter {
         std::string chain;
         bool chainHandsOver = false;
         for (int m = static_cast<int>(n); m != kNone && !chainHandsOver; m = m == tr.source ? kNone : def_.nodes[m].parent)
-          chain += compiledBlock(def_.nodes[m].exit, "exiting_ = " + str(m) + "; ", chainHandsOver);
+          chain += compiledBlock(def_.nodes[m].exit, exitingAt(t, str(m)), chainHandsOver);
         if (chain.empty()) {
           silentLeaves += "      case " + str(static_cast<int>(n)) + ":\n";
           continue;
@@ -465,25 +483,28 @@ class DefEmitter {
       }
       if (!exitCases.empty())
         body += "    switch (leaf_) {\n" + exitCases + silentLeaves + (silentLeaves.empty() ? "" : "        break;\n") +
-                "      default:\n        main_ = robochart::Thread{kInfo.nodes[leaf_].exit, 0};\n        return false;\n    }\n";
-      body += "    exiting_ = robochart::kNone;\n    mode_ = robochart::Mode::Action;\n";
-      body += compiledBlock(tr.action, "", handedOver);
+                "      default:\n        " + exitingAt(t, "leaf_") + "main_ = robochart::Thread{kInfo.nodes[leaf_].exit, 0};\n        return false;\n    }\n";
+      if (!lean_) body += "    exiting_ = robochart::kNone;\n    mode_ = robochart::Mode::Action;\n";
+      body += compiledBlock(tr.action, lean_ ? "mode_ = robochart::Mode::Action; transition_ = " + str(t) + "; enterDepth_ = ed; " : "",
+                            handedOver);
       if (!handedOver) {
         // FrameRules::enterTarget and blockEnd for this target.
         const Node& target = def_.nodes[tr.target];
-        body += "    leaf_ = " + str(tr.target) + ";\n    transition_ = robochart::kNone;\n    main_ = robochart::Thread{};\n";
+        body += lean_ ? "    leaf_ = " + str(tr.target) + ";\n"
+                      : "    leaf_ = " + str(tr.target) + ";\n    transition_ = robochart::kNone;\n    main_ = robochart::Thread{};\n";
         bool settled = true;  // false: a terminating operation, which the runner's settle pops
         switch (target.kind) {
           case NodeKind::Junction:
           case NodeKind::Initial:
-            body += "    mode_ = robochart::Mode::AtPseudo;\n";
+            body += lean_ ? "    mode_ = robochart::Mode::AtPseudo;\n    enterDepth_ = ed;\n" : "    mode_ = robochart::Mode::AtPseudo;\n";
             break;
           case NodeKind::State:
-            body += "    mode_ = robochart::Mode::Entering;\n";
-            body += compiledBlock(target.entry, "", handedOver);
+            if (!lean_) body += "    mode_ = robochart::Mode::Entering;\n";
+            body += compiledBlock(target.entry, lean_ ? "mode_ = robochart::Mode::Entering; enterDepth_ = ed; " : "", handedOver);
             if (handedOver) break;
             if (target.initial != kNone)
-              body += "    main_ = robochart::Thread{};\n    leaf_ = " + str(target.initial) + ";\n    mode_ = robochart::Mode::AtPseudo;\n";
+              body += lean_ ? "    leaf_ = " + str(target.initial) + ";\n    mode_ = robochart::Mode::AtPseudo;\n    enterDepth_ = ed;\n"
+                            : "    main_ = robochart::Thread{};\n    leaf_ = " + str(target.initial) + ";\n    mode_ = robochart::Mode::AtPseudo;\n";
             else
               body += becomeStableCode(tr.target);
             break;
@@ -553,12 +574,47 @@ class DefEmitter {
       if (!body.empty()) cases += label + body + "        return -1;\n";
       if (!stepBody.empty() || during) stepCases += label + stepBody + (during ? "        return 3;\n" : "        return 0;\n");
     }
-    return "  int takeTransition([[maybe_unused]] int leaf, [[maybe_unused]] int enteredDepth) {\n    switch (leaf) {\n" + cases +
+    return directStep() + "  int takeTransition([[maybe_unused]] int leaf, [[maybe_unused]] int enteredDepth) {\n    switch (leaf) {\n" + cases +
            "      default: break;\n    }\n    return -1;\n  }\n" +
            "  // takeTransition at leaf_ firing what it takes (fire_<t>): 0 nothing fired, 1 fired and settled,\n"
            "  // 2 fired and the rules settle it, 3 nothing fired but a during thread may move.\n"
            "  int stepTransition([[maybe_unused]] int enteredDepth) {\n    switch (leaf_) {\n" + stepCases +
            "      default: break;\n    }\n    return 0;\n  }\n";
+  }
+
+  // directStep(run): the runner's step of the machine's frame alone (MachineRunner::step with one
+  // frame) written out per state for a stable frame — the leaf's transitions, then its ancestors',
+  // in the runner's order, each fired at once; then the during threads that can run there,
+  // outermost first — and the rules (run.rulesStep) in every other mode. Only for a machine
+  // with lean transitions (no synchronous events, so no peer moves it meanwhile) and nesting the
+  // runtime's during mask covers.
+  std::string directStep() {
+    if (def_.isOperation || !lean_ || def_.maxDepth >= 63) return "";
+    std::string cases;
+    for (std::size_t n = 0; n < def_.nodes.size(); ++n) {
+      const Node& node = def_.nodes[n];
+      if (node.kind == NodeKind::Junction || node.kind == NodeKind::Initial) continue;  // never stable
+      if (node.kind == NodeKind::Final && node.parent == kNone) continue;  // terminating
+      std::string body;
+      for (int m = static_cast<int>(n); m >= 0; m = def_.nodes[m].parent)
+        for (int t : def_.nodes[m].outgoing) {
+          const Transition& tr = def_.transitions[t];
+          std::string take = enabledExpr(t);
+          if (tr.trigger != TriggerKind::None)
+            take = (take == "true" ? "" : take + " && ") + (triggerCode_.count(t) ? "trigger_" + str(t) + "()" : "true");
+          const std::string name = tr.decl ? tr.decl->name.text : std::string("?");
+          body += "        if (" + take + ") {  // " + name + "\n          if (!fire_" + str(t) +
+                  "()) run.settleNow();\n          return true;\n        }\n";
+        }
+      for (std::uint64_t mask = duringMask(def_, node); mask != 0; mask &= mask - 1) {
+        const int k = __builtin_ctzll(mask);
+        body += "        if (run.duringStep(*this, " + str(k) + ")) return true;\n";
+      }
+      if (body.empty()) continue;
+      cases += "      case " + str(static_cast<int>(n)) + ":  // " + node.path + "\n" + body + "        return false;\n";
+    }
+    return "  template <class Run>\n  [[gnu::always_inline]] bool directStep(Run& run) {\n    if (mode_ != robochart::Mode::Stable) return run.rulesStep(*this);\n"
+           "    switch (leaf_) {\n" + cases + "      default: break;\n    }\n    return false;\n  }\n";
   }
 
   // `return send_e(v);`, the value computed first: after a data fault nothing is sent.
@@ -833,6 +889,10 @@ class DefEmitter {
   std::map<int, std::string> assignCode_;       // instruction → the body of assign_<pc>
   std::map<int, std::string> amountCode_;       // instruction → the expression of amount_<pc>
   std::map<int, std::string> communicateCode_;  // instruction → the body of communicate_<pc>
+  // Compiled transitions write the frame's position only where they hand over to the runner or
+  // end (not at every phase, as the rules do): nothing reads it in between, except a peer on a
+  // synchronous connection completing a communication inside the fire, so not with those.
+  bool lean_ = false;
   int uniqueCaller_ = -1;    // an operation with one calling definition: it
   const std::map<int, std::set<int>>* callers_;  // per definition, the definitions that call it
 };

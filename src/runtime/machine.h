@@ -362,6 +362,12 @@ class SyncPeer {
   ~SyncPeer() = default;
 };
 
+// Does generated frame class F write out its stable step for runner R (directStep)?
+template <class F, class R, class = void>
+struct HasDirectStep : std::false_type {};
+template <class F, class R>
+struct HasDirectStep<F, R, std::void_t<decltype(std::declval<F&>().directStep(std::declval<R&>()))>> : std::true_type {};
+
 // Runs one machine instance: its frame stack, and the moves it makes on its own. `Instance` is
 // the generated holder of the instance's frames: `machine` (the machine's frame) and
 // `withFrame(f, use)`, which calls use(frame) with the frame as its own generated class.
@@ -392,7 +398,13 @@ class MachineRunner final : public SyncPeer {
   // machine can do nothing more without new input or time passing.
   [[gnu::always_inline]] bool step() {
     if (failed_) return false;
-    if (size_ == 1) return stepFrame(instance_.machine);  // no operation running: nothing to interrupt
+    if (size_ == 1) {  // no operation running: nothing to interrupt
+      // A generated machine without synchronous events has its stable step written out per
+      // state (directStep); it calls the rules below for everything else.
+      if constexpr (kCompiledRules && HasDirectStep<decltype(instance_.machine), MachineRunner>::value)
+        return instance_.machine.directStep(*this);
+      return stepFrame(instance_.machine);
+    }
     if (onTop([&](auto& f) { return stepFrame(f); })) return true;
     // Transitions of the frames below an operation called from a during action interrupt it.
     for (int k = size_ - 1; k >= 1; --k) {
@@ -403,6 +415,14 @@ class MachineRunner final : public SyncPeer {
     }
     return false;
   }
+
+  // For a generated directStep: the rules' step of the frame (any mode), their settle after a
+  // compiled transition that handed over, and a move of during thread k.
+  template <class F>
+  bool rulesStep(F& f) { return stepFrame(f); }
+  void settleNow() { settle(); }
+  template <class F>
+  bool duringStep(F& f, int k) { return duringMove(f, k); }
 
   bool offerInput(int conn, const void* value) override { return syncMove(conn, const_cast<void*>(value), true, true); }
   bool takeOutput(int conn, void* value) override { return syncMove(conn, value, false, true); }
