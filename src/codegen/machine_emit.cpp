@@ -608,13 +608,35 @@ class DefEmitter {
         }
       for (std::uint64_t mask = duringMask(def_, node); mask != 0; mask &= mask - 1) {
         const int k = __builtin_ctzll(mask);
-        body += "        if (run.duringStep(*this, " + str(k) + ")) return true;\n";
+        body += directDuring(static_cast<int>(n), k);
       }
       if (body.empty()) continue;
       cases += "      case " + str(static_cast<int>(n)) + ":  // " + node.path + "\n" + body + "        return false;\n";
     }
     return "  template <class Run>\n  [[gnu::always_inline]] bool directStep(Run& run) {\n    if (mode_ != robochart::Mode::Stable) return run.rulesStep(*this);\n"
            "    switch (leaf_) {\n" + cases + "      default: break;\n    }\n    return false;\n  }\n";
+  }
+
+  // The move of the during thread at depth k while `leaf` is the leaf (MachineRunner::duringMove):
+  // a communication or an operation call of its action written out, the rules for the rest.
+  std::string directDuring(int leaf, int k) {
+    int owner = leaf;
+    while (owner != kNone && def_.nodes[owner].depth != k) owner = def_.nodes[owner].parent;
+    std::string cases;
+    if (owner != kNone && def_.nodes[owner].during != kNone)
+      for (int pc = def_.nodes[owner].during; pc < static_cast<int>(def_.code.size()) && def_.code[pc].op != OpCode::End; ++pc) {
+        const Instr& in = def_.code[pc];
+        const std::string d = "during_[" + str(k) + "]";
+        if ((in.op == OpCode::Output || in.op == OpCode::Input || in.op == OpCode::CallUndefined) && communicateCode_.count(pc))
+          cases += "          case " + str(pc) + ":\n            if (!communicate_" + str(pc) + "()) break;\n            ++" + d +
+                   ".pc;\n            robochart::FrameRules::normalizeDuring(*this, " + str(k) + ");\n            return true;\n";
+        else if (in.op == OpCode::CallDefined)
+          cases += "          case " + str(pc) + ":\n            if (call(" + str(pc) + ") != nullptr) run.duringCall(*this, " + str(k) +
+                   ", run.instance().op" + str(in.operation) + ");\n            return true;\n";
+      }
+    if (cases.empty()) return "        if (run.duringStep(*this, " + str(k) + ")) return true;\n";
+    return "        switch (during_[" + str(k) + "].pc) {\n          case robochart::kNone:\n            break;\n" + cases +
+           "          default:\n            if (run.duringStep(*this, " + str(k) + ")) return true;\n        }\n";
   }
 
   // `return send_e(v);`, the value computed first: after a data fault nothing is sent.

@@ -387,6 +387,7 @@ class MachineRunner final : public SyncPeer {
       : name_(name), instance_(instance), reporter_(reporter) {}
 
   const char* name() const { return name_; }
+  Instance& instance() { return instance_; }
 
   void start() {
     size_ = 0;
@@ -423,6 +424,15 @@ class MachineRunner final : public SyncPeer {
   void settleNow() { settle(); }
   template <class F>
   bool duringStep(F& f, int k) { return duringMove(f, k); }
+  // During thread k of frame f is at a call of operation op (its parameters set): the call, as
+  // duringMove makes it.
+  template <class F, class Op>
+  void duringCall(F& f, int k, Op& op) {
+    if (callOperation(op, k)) {
+      ++f.during_[k].pc;  // it returned at once
+      normalizeDuring(f, k);
+    }
+  }
 
   bool offerInput(int conn, const void* value) override { return syncMove(conn, const_cast<void*>(value), true, true); }
   bool takeOutput(int conn, void* value) override { return syncMove(conn, value, false, true); }
@@ -693,11 +703,14 @@ class MachineRunner final : public SyncPeer {
   }
 
   // Frame f starts: at its initial junction, clocks at zero, variables reset; called by the
-  // current top frame (its main thread when caller < 0, else its during thread `caller`).
-  void prepare(Behaviour& f, int caller) {
-    const DefInfo& d = f.info_;
-    f.below_ = size_ > 0 ? stack_[size_ - 1] : nullptr;
-    f.caller_ = caller;
+  // current top frame (its main thread when caller < 0, else its during thread `caller`). F is
+  // the frame's generated class when known (its tables constants), else Behaviour.
+  template <class F>
+  void prepare(F& f, int caller) {
+    const DefInfo& d = def(f);
+    Behaviour& b = f;  // (an operation class has its own caller_, a pointer to its caller's frame)
+    b.below_ = size_ > 0 ? stack_[size_ - 1] : nullptr;
+    b.caller_ = caller;
     f.leaf_ = d.topInitial;
     f.mode_ = Mode::AtPseudo;
     f.transition_ = kNone;
@@ -711,7 +724,8 @@ class MachineRunner final : public SyncPeer {
     for (int c = 0; c < d.clockCount; ++c) f.clocks_[c] = 0;
     if (d.usesSinceEntry)
       for (int k = 0; k < d.maxDepth; ++k) f.entryClocks_[k] = 0;
-    asFrame(f, [](auto& b) { b.resetVariables(); });
+    if constexpr (std::is_same_v<F, Behaviour>) asFrame(f, [](auto& g) { g.resetVariables(); });
+    else f.resetVariables();
   }
 
   // Calls operation op (its parameters set by call()) from the top frame. The operation first
@@ -721,17 +735,24 @@ class MachineRunner final : public SyncPeer {
   // has returned (the caller moves past the call); otherwise it is pushed as it stands and
   // settled, and the rules go on with it on top. Bounded: a loop of junctions is pushed and
   // reaches the caller's step count (a livelock report) as before.
-  bool callOperation(Behaviour& op, int caller) {
+  // Op is the operation's generated class when the caller knows it (a generated directStep),
+  // else Behaviour.
+  template <class Op>
+  bool callOperation(Op& op, int caller) {
     if (!kCompiledRules || exchanging_ > 0 || size_ == kMaxFrames) {
       push(op, caller);  // (reports a nesting too deep)
       return false;
     }
     prepare(op, caller);
     for (int n = 0; n < kCalledMoves; ++n) {
-      const int r = asFrame(op, [&](auto& g) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(g)>, Behaviour>) return 0;  // not a generated frame
-        else return g.mode_ == Mode::AtPseudo ? g.stepTransition(g.enterDepth_) : 0;
-      });
+      int r = 0;
+      if constexpr (std::is_same_v<Op, Behaviour>)
+        r = asFrame(op, [&](auto& g) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(g)>, Behaviour>) return 0;  // not a generated frame
+          else return g.mode_ == Mode::AtPseudo ? g.stepTransition(g.enterDepth_) : 0;
+        });
+      else
+        r = op.mode_ == Mode::AtPseudo ? op.stepTransition(op.enterDepth_) : 0;
       if (r == 0) break;
       if (r == 2) {
         if (op.mode_ == Mode::Terminating) return true;  // returned
