@@ -52,16 +52,20 @@ if(Boost_FOUND)
 
   # One object library per variant, shared by the benchmark and the size programs (so each
   # variant's compile and object can be measured alone: scripts/bench-codegen.sh).
-  add_library(rc_bench_movement_inputs OBJECT codegen/movement_inputs.cpp)
+  # The counting platforms are in files of their own, linked with every variant: no variant's
+  # compiler sees the platform's code (bench/codegen/movement_platform.h says why).
+  add_library(rc_bench_movement_inputs OBJECT codegen/movement_inputs.cpp codegen/counting_platform.cpp)
   add_library(rc_bench_movement_generated OBJECT codegen/generated_movement.cpp)
-  target_include_directories(rc_bench_movement_generated PRIVATE
-    ${rc_movement_out}/generated ${rc_movement_out}/runtime)
-  add_dependencies(rc_bench_movement_generated rc_bench_movement_generate)
+  add_library(rc_bench_movement_generated_platform OBJECT codegen/generated_counting_platform.cpp)
+  foreach(lib rc_bench_movement_generated rc_bench_movement_generated_platform)
+    target_include_directories(${lib} PRIVATE ${rc_movement_out}/generated ${rc_movement_out}/runtime)
+    add_dependencies(${lib} rc_bench_movement_generate)
+  endforeach()
   add_library(rc_bench_movement_switch OBJECT codegen/switch_movement.cpp)
   add_library(rc_bench_movement_statechart OBJECT codegen/statechart_movement.cpp)
   add_library(rc_bench_movement_platform OBJECT codegen/platform_only_movement.cpp)
   target_link_libraries(rc_bench_movement_statechart PRIVATE Boost::headers)
-  foreach(variant generated switch statechart platform)
+  foreach(variant inputs generated switch statechart platform)
     target_compile_definitions(rc_bench_movement_${variant} PRIVATE
       RC_BENCH_TURNING_PERIOD=${rc_movement_turning_period} RC_BENCH_OUT_PERIOD=${rc_movement_out_period}
       RC_BENCH_BATTERY_LIFE=${rc_movement_battery_life} RC_BENCH_STUCK_DIST=${rc_movement_stuck_dist}.0)
@@ -69,7 +73,7 @@ if(Boost_FOUND)
 
   add_executable(bench_codegen codegen/codegen_bench.cpp)
   target_link_libraries(bench_codegen PRIVATE rc_bench_movement_inputs rc_bench_movement_generated
-    rc_bench_movement_switch rc_bench_movement_statechart rc_bench_movement_platform benchmark::benchmark)
+    rc_bench_movement_generated_platform rc_bench_movement_switch rc_bench_movement_statechart rc_bench_movement_platform benchmark::benchmark)
 
   foreach(variant generated switch statechart platform)
     add_executable(bench_codegen_size_${variant} codegen/size_main.cpp)
@@ -79,6 +83,7 @@ if(Boost_FOUND)
     target_compile_definitions(bench_codegen_size_${variant} PRIVATE RC_BENCH_RUN=run${first}${rest})
     target_link_libraries(bench_codegen_size_${variant} PRIVATE rc_bench_movement_inputs rc_bench_movement_${variant})
   endforeach()
+  target_link_libraries(bench_codegen_size_generated PRIVATE rc_bench_movement_generated_platform)
 else()
   message(STATUS "Boost not found: bench_codegen (generated code vs switch vs Boost.Statechart) is not built")
 endif()

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 
 #include "platform_core.h"
 
@@ -29,27 +30,11 @@ class MovementPlatform {
   virtual void MoveTowards(double angle) = 0;
 };
 
-class CountingPlatform final : public MovementPlatform {
- public:
-  explicit CountingPlatform(PlatformCore& core) : core_(core) {}
-  void Sense() override { core_.sense(); }
-  void Actuate() override { core_.actuate(); }
-  bool poll_cmd() override { return core_.pollCmd(); }
-  bool poll_found() override { return core_.pollFound(); }
-  bool poll_obstacle(Loc& side) override { return core_.pollObstacle(side); }
-  bool poll_odometer(double& distance) override { return core_.pollOdometer(distance); }
-  bool poll_turn(double& angle) override { return core_.pollTurn(angle); }
-  void emit_flash() override { core_.operation(Operation::Flash); }
-  void MoveForward() override { core_.operation(Operation::MoveForward); }
-  void TurnLeft() override { core_.operation(Operation::TurnLeft); }
-  void TurnRight() override { core_.operation(Operation::TurnRight); }
-  void Reverse() override { core_.operation(Operation::Reverse); }
-  void Stop() override { core_.operation(Operation::Stop); }
-  void MoveTowards(double angle) override { core_.operation(Operation::MoveTowards, angle); }
-
- private:
-  PlatformCore& core_;
-};
+// The benchmark's counting platform behind that interface (counting_platform.cpp). It is made in
+// its own file, as a deployed controller's platform (its drivers) is: no variant's compiler sees
+// the platform's code, so none can inline it into its loop or merge its counters across calls
+// (the generated program could not anyway: it picks its platform, scripted or the user's, at run time).
+std::unique_ptr<MovementPlatform> makeCountingPlatform(PlatformCore& core);
 
 // A one-place input buffer (semantics.md §8): an event the machine is not ready for waits, and a
 // newer one of the same event replaces it.

@@ -36,10 +36,10 @@ class PlatformOnly {
 CallLog runPlatform(const std::vector<Mission>& missions) {
   CallLog log;
   PlatformCore core(log);
-  CountingPlatform platform(core);
+  const std::unique_ptr<MovementPlatform> platform = makeCountingPlatform(core);
   unsigned seen = 0;
   for (const Mission& mission : missions) {
-    PlatformOnly machine(platform);
+    PlatformOnly machine(*platform);
     runMission(machine, mission, core);
     seen += machine.seen();
   }

@@ -294,9 +294,9 @@ class StatechartMovement {
 CallLog runStatechart(const std::vector<Mission>& missions) {
   CallLog log;
   PlatformCore core(log);
-  CountingPlatform platform(core);
+  const std::unique_ptr<MovementPlatform> platform = makeCountingPlatform(core);
   for (const Mission& mission : missions) {
-    statechart::StatechartMovement machine(platform, core);
+    statechart::StatechartMovement machine(*platform, core);
     runMission(machine, mission, core);
   }
   return log;

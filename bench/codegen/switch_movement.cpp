@@ -213,9 +213,9 @@ class SwitchMovement {
 CallLog runSwitch(const std::vector<Mission>& missions) {
   CallLog log;
   PlatformCore core(log);
-  CountingPlatform platform(core);
+  const std::unique_ptr<MovementPlatform> platform = makeCountingPlatform(core);
   for (const Mission& mission : missions) {
-    SwitchMovement machine(platform, core);
+    SwitchMovement machine(*platform, core);
     runMission(machine, mission, core);
   }
   return log;
