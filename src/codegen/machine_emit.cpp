@@ -411,6 +411,7 @@ class DefEmitter {
     for (int k = 0; k < def_.deadlineSlots; ++k) out += "    deadlines_[" + str(k) + "] = 0;\n";
     const std::string depth = str(def_.nodes[tr.target].depth);
     if (lean_) {
+      out += "    robochart::FrameRules::checkFireStart(*this);\n";
       out += "    [[maybe_unused]] const int ed = mode_ == robochart::Mode::Stable ? " + depth + " : std::min(enterDepth_, " + depth + ");\n";
       return out;
     }

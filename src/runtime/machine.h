@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <type_traits>
 
@@ -215,6 +216,18 @@ struct FrameRules {
   }
 
   static void resetClock(Behaviour& f, int slot) { f.resetClock(slot); }
+
+  // A lean compiled transition (machine_emit's `lean_`) writes the frame's position only where it
+  // hands over or ends, so it must start where the rules have none pending: a stable frame or a
+  // pseudo-state, with no block running. Checked in debug builds (the tests build generated code so).
+  template <class F>
+  static void checkFireStart([[maybe_unused]] const F& f) {
+#ifndef NDEBUG
+    if ((f.mode_ != Mode::Stable && f.mode_ != Mode::AtPseudo) || f.main_.pc != kNone || f.main_.wait != 0 ||
+        f.transition_ != kNone || f.exiting_ != kNone)
+      std::abort();
+#endif
+  }
 
   // Transition t starts (its trigger taken): clock resets, the during actions of the source and
   // below stop, deadlines end, the frame exits its leaf. The caller then runs the exit actions.
