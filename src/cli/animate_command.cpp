@@ -24,7 +24,7 @@ struct AnimateOptions {
   std::vector<std::string> paths;
   std::string target;
   bool timed = false;
-  std::vector<std::string> sets;
+  std::vector<std::string> sets;  bool noWarnings = false;
 };
 
 struct Choice {
@@ -156,7 +156,7 @@ int runAnimate(const AnimateOptions& opt) {
   std::string error;
   auto sets = parseSetPairs(opt.sets, error);
   if (!sets) return fail(error, kExitUsage);
-  auto project = loadProjectForChecking(opt.paths, false, false);
+  auto project = loadProjectForChecking(opt.paths, false, opt.noWarnings);
   if (!project) return kExitUsage;
   const ast::Decl* target = resolveTarget(project->model, opt.target, error);
   if (!target) return fail(error, kExitUsage);
@@ -180,6 +180,7 @@ void addAnimateCommand(CLI::App& app, Action& run) {
   cmd->add_option("--target", opt->target, "the state machine, operation, controller or module")->required();
   cmd->add_flag("--timed", opt->timed, "the timed (tock-CSP) semantics instead of the untimed one");
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a type bound (core_nat={0..3}) or a constant (Stm::c=2)");
+  cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
   cmd->callback([opt, &run] { run = [opt] { return runAnimate(*opt); }; });
 }
 

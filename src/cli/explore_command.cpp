@@ -26,6 +26,7 @@ struct ExploreOptions {
   std::string dotFile;
   std::uint64_t maxStates = 0;
   std::uint64_t maxDotStates = 2000;
+  bool noWarnings = false;
 };
 
 int fail(const std::string& message, int status) {
@@ -37,7 +38,7 @@ int runExplore(const ExploreOptions& opt) {
   std::string error;
   auto sets = parseSetPairs(opt.sets, error);
   if (!sets) return fail(error, kExitUsage);
-  auto project = loadProjectForChecking(opt.paths, false, false);
+  auto project = loadProjectForChecking(opt.paths, false, opt.noWarnings);
   if (!project) return kExitUsage;
   const ast::Decl* target = resolveTarget(project->model, opt.target, error);
   if (!target) return fail(error, kExitUsage);
@@ -103,6 +104,7 @@ void addExploreCommand(CLI::App& app, Action& run) {
   cmd->add_option("--dot", opt->dotFile, "write the LTS in Graphviz DOT to FILE");
   cmd->add_option("--max-states", opt->maxStates, "stop after this many states");
   cmd->add_option("--max-dot-states", opt->maxDotStates, "the largest system --dot draws (default 2000)");
+  cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
   cmd->callback([opt, &run] { run = [opt] { return runExplore(*opt); }; });
 }
 

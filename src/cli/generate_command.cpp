@@ -1,5 +1,5 @@
 // `robochart generate PATH... --module NAME -o DIR [--types native|exact] [--platform DIR]
-// [--set NAME=VALUE] [--seq-capacity N]`: a self-contained CMake project with the C++ code of one module
+// [--set NAME=VALUE] [--seq-capacity N] [--no-warnings]`: a self-contained CMake project with the C++ code of one module
 // (docs/generate.md). Generated files are rewritten; the user's platform files are written once.
 #include <fmt/format.h>
 #include <unistd.h>
@@ -24,6 +24,7 @@ struct GenerateCommandOptions {
   std::string platform;
   std::vector<std::string> sets;
   std::size_t seqCapacity = 16;
+  bool noWarnings = false;
 };
 
 int fail(const std::string& message, int status) {
@@ -35,7 +36,7 @@ int runGenerate(const GenerateCommandOptions& opt) {
   std::string error;
   auto sets = parseSetPairs(opt.sets, error);
   if (!sets) return fail(error, kExitUsage);
-  auto project = loadProjectForChecking(opt.paths, false, false);
+  auto project = loadProjectForChecking(opt.paths, false, opt.noWarnings);
   if (!project) return kExitUsage;
   const ast::Decl* module = resolveTarget(project->model, opt.module, error);
   if (!module) return fail(error, kExitUsage);
@@ -51,7 +52,8 @@ int runGenerate(const GenerateCommandOptions& opt) {
   const bool ok = codegen::generateModule(project->model, *module, options, generated, diags);
   diags.sort(project->sources);
   const bool color = isatty(fileno(stderr));
-  for (const auto& d : diags.all()) std::fputs(renderText(project->sources, d, color).c_str(), stderr);
+  for (const auto& d : diags.all())
+    if (d.severity == Severity::Error || !opt.noWarnings) std::fputs(renderText(project->sources, d, color).c_str(), stderr);
   if (!ok) {
     fmt::print(stderr, "generate failed: {}\n", renderSummary(diags.errorCount(), diags.warningCount()));
     return kExitModelErrors;
@@ -83,6 +85,7 @@ void addGenerateCommand(CLI::App& app, Action& run) {
   cmd->add_option("--seq-capacity", opt->seqCapacity,
                   "native types: the most elements a sequence or set holds (default 16); more is reported at run time")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20));
+  cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
   cmd->callback([opt, &run] { run = [opt] { return runGenerate(*opt); }; });
 }
 

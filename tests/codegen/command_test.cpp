@@ -76,5 +76,18 @@ TEST(GenerateCommand, AnOutputFolderThatCannotBeMadeIsOneError) {
   EXPECT_NE(r.output.find(out + ": cannot create the folder"), std::string::npos) << r.output;
 }
 
+// The model's warnings are printed by every generate, unless asked not to; errors always are.
+TEST(GenerateCommand, NoWarningsKeepsTheModelsWarningsOut) {
+  const std::string example = std::string(RC_SOURCE_DIR) + "/examples/exploration-robot";
+  const auto dir = testRoot() / "command-warnings";
+  Shell loud = shell(robochart("generate " + example + " --module VCModule -o " + (dir / "a").string()));
+  ASSERT_EQ(loud.status, 0) << loud.output;
+  EXPECT_NE(loud.output.find("warning[TimedCondition]"), std::string::npos) << loud.output;
+  Shell quiet = shell(robochart("generate " + example + " --module VCModule --no-warnings -o " + (dir / "b").string()));
+  ASSERT_EQ(quiet.status, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("warning["), std::string::npos) << quiet.output;
+  EXPECT_NE(quiet.output.find("generated VCModule"), std::string::npos) << quiet.output;
+}
+
 }  // namespace
 }  // namespace rc::testing
