@@ -35,13 +35,20 @@ if(Boost_FOUND)
        ${rc_movement_model}/*.rct ${rc_movement_model}/*.assertions)
   set(rc_movement_out ${CMAKE_CURRENT_BINARY_DIR}/codegen-vcmodule)
   # A stamp, because generate leaves unchanged files untouched (their times would never pass the
-  # robochart binary's and the command would run on every build).
+  # robochart binary's and the command would run on every build). The copied runtime headers are
+  # byproducts too: otherwise the build decides before generating that the variant's object is up
+  # to date, and a changed runtime is measured one build late.
+  set(rc_runtime_copies)
+  foreach(header channels cycle data exact machine native script trace)
+    list(APPEND rc_runtime_copies ${rc_movement_out}/runtime/robochart/${header}.h)
+  endforeach()
   add_custom_command(
     OUTPUT ${rc_movement_out}/generate.stamp
     BYPRODUCTS ${rc_movement_out}/generated/module.h ${rc_movement_out}/generated/machines.h
                ${rc_movement_out}/generated/channels.h ${rc_movement_out}/generated/platform.h
                ${rc_movement_out}/generated/types.h ${rc_movement_out}/generated/functions.h
-    COMMAND $<TARGET_FILE:robochart> generate ${rc_movement_model} --module VCModule -o ${rc_movement_out}
+               ${rc_runtime_copies}
+    COMMAND $<TARGET_FILE:robochart> generate ${rc_movement_model} --module VCModule --no-warnings -o ${rc_movement_out}
             --set turningPeriod=${rc_movement_turning_period} --set outPeriod=${rc_movement_out_period}
             --set batteryLife=${rc_movement_battery_life} --set stuckDist=${rc_movement_stuck_dist}
     COMMAND ${CMAKE_COMMAND} -E touch ${rc_movement_out}/generate.stamp

@@ -452,9 +452,10 @@ class MachineRunner final : public SyncPeer {
   bool peekOutput(int conn, void* value) override { return syncMove(conn, value, false, false); }
 
   // Is the machine waiting at its top-level final state (ready to terminate)?
-  bool terminating() const { return size_ == 1 && top().mode_ == Mode::Terminating; }
+  // (With one frame the top is the machine's own, whose class the runner knows.)
+  bool terminating() const { return size_ == 1 && instance_.machine.mode_ == Mode::Terminating; }
   void finish() { top().mode_ = Mode::Done; }
-  bool done() const { return size_ == 1 && top().mode_ == Mode::Done; }
+  bool done() const { return size_ == 1 && instance_.machine.mode_ == Mode::Done; }
   // Stopped by a report (blocked, operations nested too deep, an action that never ends).
   bool failed() const { return failed_; }
 
