@@ -280,6 +280,7 @@ std::vector<std::string> beforeMissedDeadline(const std::vector<std::string>& tr
 void checkCorpus(const std::string& name, int scripts, int cycles) {
   CorpusBuild corpus(name);
   int generated = 0, runs = 0, replayed = 0;
+  std::size_t events = 0;  // replayed, tock included
   int stopped = 0;  // runs that stopped at a missed deadline or a livelock
   double runSeconds = 0, replaySeconds = 0;
   for (CorpusModule& m : corpus.modules()) {
@@ -311,12 +312,13 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
     const bool replay = notReplayed().count(m.key) == 0;
     std::mt19937 rng(1);
     int moduleRuns = 0, moduleReplayed = 0, failures = 0;
+    std::size_t moduleEvents = 0;
     const double replayBefore = replaySeconds;
     const fs::path scriptPath = m.program.string() + ".script", tracePath = m.program.string() + ".trace",
                    outputPath = m.program.string() + ".out";
     for (int k = 0; k < scripts && failures < 3; ++k) {
       const std::string script = tokens.empty() ? std::string(static_cast<std::size_t>(cycles), '\n')
-                                                : randomScript(rng, tokens, cycles);
+                                                : randomScript(rng, tokens, cycles, k % 2 == 1);
       std::ofstream(scriptPath) << script;
       fs::remove(tracePath);
       const auto t0 = std::chrono::steady_clock::now();
@@ -340,6 +342,7 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
       std::vector<std::string> trace = lines(readText(tracePath));
       // (a run may go on after a missed deadline and then stop at a fault: status 3)
       trace = beforeMissedDeadline(trace, readText(outputPath));
+      moduleEvents += trace.size();
       const std::string why = replayOn(*system, trace);
       replaySeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
       if (!why.empty()) {
@@ -353,8 +356,10 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
       EXPECT_GT(moduleReplayed, 0) << m.key << ": no trace was replayed";
     }
     if (std::getenv("RC_CODEGEN_TIMES"))
-      std::printf("  %-70s %4d runs, %7.2f s replaying\n", m.key.c_str(), moduleRuns, replaySeconds - replayBefore);
+      std::printf("  %-70s %4d runs, %7.2f s replaying, %5.1f events a trace\n", m.key.c_str(), moduleRuns,
+                  replaySeconds - replayBefore, moduleReplayed ? static_cast<double>(moduleEvents) / moduleReplayed : 0.0);
     runs += moduleRuns;
+    events += moduleEvents;
     replayed += moduleReplayed;
   }
   if (fs::exists(RC_CORPUS_DIR)) {
@@ -369,8 +374,8 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
     }
   }
   std::printf("codegen corpus: %zu modules accepted by check, %d generated and built, %d runs (%.1f s), %d replayed "
-              "(%.1f s; %d of them stopped at a missed deadline or a livelock)\n",
-              corpus.modules().size(), generated, runs, runSeconds, replayed, replaySeconds, stopped);
+              "(%.1f s, %zu events; %d of them stopped at a missed deadline or a livelock)\n",
+              corpus.modules().size(), generated, runs, runSeconds, replayed, replaySeconds, events, stopped);
   EXPECT_GT(generated, 0);
 }
 
