@@ -543,6 +543,13 @@ class DefEmitter {
     return guardCode_.count(t) ? "guard_" + str(t) + "()" : "true";
   }
 
+  // Transition t can be taken now: enabled, and its trigger's communication (done by the test).
+  std::string takeExpr(int t) {
+    const std::string enabled = enabledExpr(t);
+    if (def_.transitions[t].trigger == TriggerKind::None) return enabled;
+    return (enabled == "true" ? "" : enabled + " && ") + (triggerCode_.count(t) ? "trigger_" + str(t) + "()" : "true");
+  }
+
   // takeTransition(leaf, enteredDepth): the runner's scan (machine.h, takeTransition) written out
   // per node — the outgoing transitions of the leaf, then of each ancestor above enteredDepth, in
   // declaration order; the first that is enabled and whose trigger's communication happens is
@@ -557,9 +564,7 @@ class DefEmitter {
         const std::string entered = m == static_cast<int>(n) ? "" : str(def_.nodes[m].depth) + " < enteredDepth && ";
         for (int t : def_.nodes[m].outgoing) {
           const Transition& tr = def_.transitions[t];
-          std::string take = enabledExpr(t);
-          if (tr.trigger != TriggerKind::None)
-            take = (take == "true" ? "" : take + " && ") + (triggerCode_.count(t) ? "trigger_" + str(t) + "()" : "true");
+          const std::string take = takeExpr(t);
           const std::string test = "        if (" + entered + take + ") return ";
           const std::string name = tr.decl ? tr.decl->name.text : std::string("?");
           body += test + str(t) + ";  // " + name + "\n";
@@ -600,9 +605,7 @@ class DefEmitter {
       for (int m = static_cast<int>(n); m >= 0; m = def_.nodes[m].parent)
         for (int t : def_.nodes[m].outgoing) {
           const Transition& tr = def_.transitions[t];
-          std::string take = enabledExpr(t);
-          if (tr.trigger != TriggerKind::None)
-            take = (take == "true" ? "" : take + " && ") + (triggerCode_.count(t) ? "trigger_" + str(t) + "()" : "true");
+          const std::string take = takeExpr(t);
           const std::string name = tr.decl ? tr.decl->name.text : std::string("?");
           body += "        if (" + take + ") {  // " + name + "\n          if (!fire_" + str(t) +
                   "()) run.settleNow();\n          return true;\n        }\n";
