@@ -19,7 +19,10 @@ agreement=$(mktemp)
 trap 'rm -f "$out" "$agreement"' EXIT
 # bench_codegen first checks that the three variants did the same work (stderr says what it
 # compared) and stops with status 1 when they did not.
-if ! "$build/bench/bench_codegen" --benchmark_format=json --benchmark_min_time=0.5 >"$out" 2>"$agreement"; then
+# Five runs of each variant, interleaved in random order so that a burst of load on a shared
+# machine falls on all of them alike; the median of each is what the table shows.
+if ! "$build/bench/bench_codegen" --benchmark_format=json --benchmark_min_time=0.2 --benchmark_repetitions=5 \
+    --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true >"$out" 2>"$agreement"; then
   cat "$agreement" >&2
   exit 1
 fi
@@ -32,7 +35,9 @@ variants = ["generated", "switch", "statechart"]
 
 ns, cycles, operations = {}, 0, 0
 for b in data["benchmarks"]:
-    name = b["name"].split("/")[-1]
+    if b.get("aggregate_name") != "median":
+        continue
+    name = b["run_name"].split("/")[-1]
     if name in variants or name == "platform":
         ns[name] = b["ns_per_cycle"] * 1e9  # the counter is seconds of CPU time per cycle
     if name in variants:
@@ -86,7 +91,7 @@ for v in variants:
     rows.append((v, ns[v], ns[v] / ns["switch"], exe_text + exe_data, obj_text + obj_data, compile_seconds(entry)))
 
 print(f"generated code: the exploration robot's Movement, {cycles} control cycles over 16 missions, "
-      f"{operations} platform operations in each variant")
+      f"{operations} platform operations in each variant (ns: median of 5 interleaved runs)")
 agreed = [line.strip() for line in open(sys.argv[3]) if line.startswith("all agree:")]
 print(f"  same work in all three: {agreed[0].split(':', 1)[1].split(' (polls')[0].strip()}")
 print(f"  {'variant':<11} {'ns/cycle':>9} {'vs switch':>10} {'program text+data':>18} {'object text+data':>17} {'compile CPU s':>14}")
