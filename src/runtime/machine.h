@@ -1032,11 +1032,7 @@ class MachineRunner final : public SyncPeer {
         normalizeDuring(f, k);
         return true;
       case Op::CallDefined:
-        if (Behaviour* op = f.call(t.pc))
-          if (callOperation(*op, k)) {
-            ++t.pc;  // it returned at once
-            normalizeDuring(f, k);
-          }
+        if (Behaviour* op = f.call(t.pc)) duringCall(f, k, *op);
         return true;
       case Op::Wait:
       case Op::End:
