@@ -75,6 +75,7 @@ BuiltSystem buildElementSystem(const sema::Project& project, const BuildRequest&
   options.observedClock = request.observedClock;
   options.visibleStates = request.visibleStates;
   options.replay = request.replay;
+  options.chaseLocalSteps = request.chaseLocalSteps;
   DiagnosticEngine buildDiags;
   built.system = semantics::buildSystem(project.model, *request.element, *built.instantiation, options, buildDiags);
   collect(project.sources, buildDiags, built);

@@ -25,6 +25,7 @@ struct BuildRequest {
   semantics::DomainKind domain = semantics::DomainKind::Finite;
   bool visibleStates = false;  // VS_O__: `…::S::entered` events visible
   bool replay = false;         // SystemOptions::replay (conform)
+  bool chaseLocalSteps = false;  // SystemOptions::chaseLocalSteps (verify, unless --no-reduction)
 };
 
 struct BuiltSystem {

@@ -87,6 +87,9 @@ class SemanticsRun {
     request.sets = settings_.sets;
     request.roots = settings_.roots;
     request.observedClock = plan_.clock;
+    // Reachability asks about states themselves, which a chase may step over.
+    request.chaseLocalSteps = settings_.reduce && plan_.assertion->assertionKind != AssertionKind::Reachable &&
+                              plan_.assertion->assertionKind != AssertionKind::ClockInitialised;
     built_ = buildElementSystem(project_, request);
     BuiltSystem& built = built_;
     if (settings_.warnings)

@@ -19,6 +19,8 @@ struct VerifySettings {
   std::vector<std::string> roots;
   std::uint64_t maxStates = 0;
   std::size_t maxMemoryBytes = 0;
+  // Reductions that keep verdicts (SystemOptions::chaseLocalSteps); off with --no-reduction.
+  bool reduce = true;
   const std::atomic<bool>* cancel = nullptr;
   ProgressDisplay* progress = nullptr;
   // Instantiation / build warnings, each reported once by the caller.

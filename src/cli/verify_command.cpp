@@ -30,6 +30,7 @@ struct VerifyOptions {
   std::string maxMemory;
   bool noWarnings = false;
   bool allowEmpty = false;
+  bool noReduction = false;
   std::vector<std::string> only;
 };
 
@@ -116,6 +117,7 @@ int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
   settings.roots = rootFolders(paths);
   settings.maxStates = opt.maxStates;
   settings.maxMemoryBytes = maxMemory;
+  settings.reduce = !opt.noReduction;
   settings.cancel = &installInterruptFlag();
   settings.progress = &progress;
   settings.warnings = &warnings;
@@ -197,6 +199,7 @@ void addVerifyCommand(CLI::App& app, Action& run) {
   cmd->add_option("--max-states", opt->maxStates, "stop a check after this many states (verdict error)");
   cmd->add_option("--max-memory", opt->maxMemory, "stop a check when its visited set exceeds SIZE (2G, 500M)");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print warnings");
+  cmd->add_flag("--no-reduction", opt->noReduction, "explore every state: no chasing of local internal steps");
   cmd->add_option("--only", opt->only, "check only the assertions with these names");
   cmd->add_flag("--allow-empty", opt->allowEmpty, "a project without assertions succeeds (else exit 2)");
   cmd->callback([opt, &run] { run = [opt] { return runVerify(*opt); }; });

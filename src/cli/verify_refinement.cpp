@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 
 #include "check/checks.h"
@@ -14,6 +15,7 @@
 #include "cli/verify_model_resolver.h"
 #include "cli/verify_target.h"
 #include "csp/evaluator.h"
+#include "csp/includes.h"
 #include "csp/parser.h"
 #include "csp/process_library.h"
 #include "csp/process_system.h"
@@ -64,6 +66,7 @@ class ProcessRun {
     base_.with = query.with;
     base_.sets = settings.sets;
     base_.roots = settings.roots;
+    base_.chaseLocalSteps = settings.reduce;
   }
 
   SemanticsResult run() {
@@ -111,6 +114,7 @@ class ProcessRun {
       if ((b->timing == ast::Timing::Timed && !timed_) || (b->timing == ast::Timing::Untimed && timed_)) continue;
       scripts_.push_back(std::make_unique<csp::Script>(
           csp::parseScript(b->textRange.file, b->text, b->textRange.begin, cspDiags_)));
+      csp::expandIncludes(*scripts_.back(), b->textRange.file, includeOptions(), cspDiags_);
       ok = library_->load(*scripts_.back()) && ok;
     }
     if (!ok || cspDiags_.hasErrors()) {
@@ -118,6 +122,15 @@ class ProcessRun {
       return false;
     }
     return true;
+  }
+
+  // Included files are read from the project's folders and the assertions file's own.
+  csp::IncludeOptions includeOptions() const {
+    csp::IncludeOptions o;
+    o.sources = project_.model.sources;
+    o.folders.assign(settings_.roots.begin(), settings_.roots.end());
+    o.folders.push_back(std::filesystem::path(project_.model.sources->path(entry_.file->id)).parent_path());
+    return o;
   }
 
   semantics::InstantiationRequest instantiationRequest() const {

@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstdint>
 #include <unordered_map>
 
 #include "semantics/toolkit.h"
@@ -24,6 +25,43 @@ struct ExpressionEvaluator::Impl {
   };
   std::vector<Binding> scope;
   mutable std::unordered_map<const ast::Expr*, bool> clockCache;
+
+  // What the walk looks up about an expression node, resolved on first use: its type and, for
+  // a name, its binder or declaration; for an integer literal, its value. A small
+  // direct-mapped cache by the node's address (a collision just resolves again), so that
+  // evaluating a guard or an assignment on the checker's path hashes nothing and parses no
+  // literal (the model does not change while a system is explored).
+  struct Resolved {
+    const ast::Expr* expr = nullptr;
+    const sema::Type* type = nullptr;
+    const ast::Name* binder = nullptr;  // ExprKind::NameRef naming a binder
+    const ast::Decl* target = nullptr;  // a NameRef, EnumLit, Since or SinceEntry: what it names
+    bool literalTooLarge = false;       // ExprKind::IntLit
+    std::int64_t literal = 0;
+  };
+  static constexpr std::size_t kCacheSize = 1024;  // a power of two
+  std::vector<Resolved> cache = std::vector<Resolved>(kCacheSize);
+
+  const Resolved& resolve(const ast::Expr& e, const sema::Model& model) {
+    const auto key = reinterpret_cast<std::uintptr_t>(&e);
+    Resolved& r = cache[((key >> 4) * 0x9E3779B97F4A7C15ull >> 40) & (kCacheSize - 1)];
+    if (r.expr == &e) return r;
+    r = Resolved{};
+    r.expr = &e;
+    r.type = model.typeOf(e);
+    if (e.kind == ast::ExprKind::NameRef) {
+      r.binder = model.binderOf(e.name);
+      if (!r.binder) r.target = model.target(e.name);
+    } else if (e.kind == ast::ExprKind::EnumLit || e.kind == ast::ExprKind::Since ||
+               e.kind == ast::ExprKind::SinceEntry) {
+      r.target = model.target(e.name);
+    } else if (e.kind == ast::ExprKind::IntLit) {
+      errno = 0;
+      r.literal = std::strtoll(e.text.c_str(), nullptr, 10);
+      r.literalTooLarge = errno == ERANGE;
+    }
+    return r;
+  }
 };
 
 ExpressionEvaluator::ExpressionEvaluator(const Instantiation& instantiation)
@@ -147,11 +185,9 @@ EvalStatus EvalWalk::eval(const ast::Expr& e, Value& out) {
   } guard{depth_};
   switch (e.kind) {
     case K::IntLit: {
-      errno = 0;
-      char* end = nullptr;
-      long long n = std::strtoll(e.text.c_str(), &end, 10);
-      if (errno == ERANGE) return error("integer literal " + e.text + " is too large", e);
-      out = Value::integer(n);
+      const auto& r = impl_.resolve(e, model_);
+      if (r.literalTooLarge) return error("integer literal " + e.text + " is too large", e);
+      out = Value::integer(r.literal);
       return EvalStatus::Ok;
     }
     case K::RealLit: {
@@ -170,7 +206,7 @@ EvalStatus EvalWalk::eval(const ast::Expr& e, Value& out) {
     case K::StringLit: out = Value::string(e.text); return EvalStatus::Ok;
     case K::BoolLit: out = Value::boolean(e.boolValue); return EvalStatus::Ok;
     case K::NameRef: return name(e, out);
-    case K::EnumLit: return enumLiteral(model_.target(e.name), e, out);
+    case K::EnumLit: return enumLiteral(impl_.resolve(e, model_).target, e, out);
     case K::Unary: return unary(e, out);
     case K::Binary: return binary(e, out);
     case K::Paren: return eval(*e.ops[0], out);
@@ -259,7 +295,7 @@ EvalStatus EvalWalk::eval(const ast::Expr& e, Value& out) {
     }
     case K::Since:
     case K::SinceEntry: {
-      const ast::Decl* d = model_.target(e.name);
+      const ast::Decl* d = impl_.resolve(e, model_).target;
       if (!d) return error("unresolved " + std::string(e.kind == K::Since ? "clock" : "state") + " " + e.name.str(), e);
       out = Value::integer(e.kind == K::Since ? env_.since(d) : env_.sinceEntry(d));
       return EvalStatus::Ok;
@@ -313,7 +349,8 @@ EvalStatus EvalWalk::enumLiteral(const ast::Decl* d, const ast::Expr& e, Value& 
 }
 
 EvalStatus EvalWalk::name(const ast::Expr& e, Value& out) {
-  if (const ast::Name* b = model_.binderOf(e.name)) {
+  const auto& resolved = impl_.resolve(e, model_);
+  if (const ast::Name* b = resolved.binder) {
     for (size_t k = impl_.scope.size(); k-- > 0;) {
       if (impl_.scope[k].name != b) continue;
       if (impl_.scope[k].lambda) return lambdaGraph(*impl_.scope[k].lambda, out);
@@ -322,7 +359,7 @@ EvalStatus EvalWalk::name(const ast::Expr& e, Value& out) {
     }
     return error("internal: the binder " + b->text + " has no value", e);
   }
-  const ast::Decl* d = model_.target(e.name);
+  const ast::Decl* d = resolved.target;
   if (!d) return error("unresolved name " + e.name.str(), e);
   if (const auto* v = ast::as<ast::VarDecl>(d); v && v->isConst) {
     // An environment may know instance-specific constant values; otherwise the instantiation.
@@ -348,7 +385,7 @@ EvalStatus EvalWalk::unary(const ast::Expr& e, Value& out) {
   }
   Value v;
   if (EvalStatus s = eval(*e.ops[0], v); s != EvalStatus::Ok) return s;
-  if (dom_.neg(v, model_.typeOf(e), out) != EvalStatus::Ok)
+  if (dom_.neg(v, impl_.resolve(e, model_).type, out) != EvalStatus::Ok)
     return error("cannot negate " + toSourceString(v) + " in this domain", e);
   return EvalStatus::Ok;
 }
@@ -404,7 +441,7 @@ EvalStatus EvalWalk::binary(const ast::Expr& e, Value& out) {
       int op = e.bop == B::Plus ? 0 : e.bop == B::Minus ? 1 : e.bop == B::Mul ? 2 : e.bop == B::Div ? 3 : 4;
       std::string why;
       bool saturated = false;
-      if (dom_.arith(op, a, b, model_.typeOf(e), out, &why, &saturated) != EvalStatus::Ok)
+      if (dom_.arith(op, a, b, impl_.resolve(e, model_).type, out, &why, &saturated) != EvalStatus::Ok)
         return error(why + " (" + toSourceString(a) + ", " + toSourceString(b) + ")", e);
       if (saturated && dom_.wantsNote(e.range)) {
         static const char* const kOps[] = {"+", "-", "*", "/", "%"};

@@ -23,6 +23,7 @@
 #include <tuple>
 
 #include "csp/evaluator.h"
+#include "csp/includes.h"
 #include "csp/parser.h"
 #include "semantics/evaluate.h"
 
@@ -703,6 +704,21 @@ void defineCspBounds(csp::Evaluator& evaluator, const Bounds& bounds, const sema
   }
 }
 
+namespace {
+
+// Files that csp blocks and instantiations.csp include are read from the project's folders
+// and the folder of the file that includes them.
+csp::IncludeOptions includeOptions(const sema::Model& model, const InstantiationRequest& request, FileId from) {
+  csp::IncludeOptions o;
+  o.sources = model.sources;
+  o.folders.assign(request.roots.begin(), request.roots.end());
+  if (model.sources && from != kNoFile)
+    o.folders.push_back(std::filesystem::path(model.sources->path(from)).parent_path());
+  return o;
+}
+
+}  // namespace
+
 std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const InstantiationRequest& request,
                                            DiagnosticEngine& diags) {
   std::unique_ptr<Instantiation> inst(new Instantiation());
@@ -813,6 +829,7 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
         continue;
       }
       auto script = std::make_unique<csp::Script>(csp::parseScript(id, model.sources->text(id), 0, impl.cspDiags));
+      csp::expandIncludes(*script, id, includeOptions(model, request, id), impl.cspDiags);
       impl.load(std::move(script));
       impl.description.push_back("loaded " + path.string());
     }
@@ -826,6 +843,7 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
         continue;
       auto script = std::make_unique<csp::Script>(
           csp::parseScript(b->textRange.file, b->text, b->textRange.begin, impl.cspDiags));
+      csp::expandIncludes(*script, b->textRange.file, includeOptions(model, request, b->textRange.file), impl.cspDiags);
       impl.load(std::move(script));
     }
   }

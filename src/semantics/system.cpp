@@ -25,7 +25,7 @@ class System final : public RoboChartSystem {
   System(const ast::Decl& element, std::unique_ptr<Structure> s, const Instantiation& inst,
          const SystemOptions& options)
       : element_(element), s_(std::move(s)), inst_(inst), options_(options),
-        stepper_(makeSetup()) {
+        stepper_(makeSetup()), chaser_(makeSetup()) {
     layout_.defs = &s_->defs;
     layout_.model = &inst.model();
     for (const auto& in : s_->instances) layout_.baseDefs.push_back(in.def);
@@ -48,6 +48,7 @@ class System final : public RoboChartSystem {
       for (const auto& [name, bindings] : in.events)
         for (const Binding& b : bindings) hasSync_ = hasSync_ || b.kind == Binding::Kind::Sync;
     moveCount_.resize(s_->instances.size());
+    chooseChaseable();
   }
 
   std::size_t eventCount() const override { return names_.size(); }
@@ -100,6 +101,7 @@ class System final : public RoboChartSystem {
       }
       stepper_.start(c, static_cast<int>(i), s_->instances[i].def, std::move(params));
     }
+    for (std::size_t i = 0; i < s_->instances.size(); ++i) chase(c, static_cast<int>(i));
     encodeConfig(c, layout_, out);
   }
 
@@ -118,7 +120,9 @@ class System final : public RoboChartSystem {
     Config c = decode(state);
     return c.clockReadBeforeReset;
   }
-  const std::optional<std::string>& runtimeError() const override { return stepper_.error(); }
+  const std::optional<std::string>& runtimeError() const override {
+    return stepper_.error() ? stepper_.error() : chaser_.error();
+  }
   void setReplayEvent(std::string_view event) override { replay_.assign(event); }
   std::string canonicalEvent(std::string_view event) const override;
   std::vector<std::string> takeSkippedInputs() override {
@@ -178,6 +182,10 @@ class System final : public RoboChartSystem {
   }
 
   void buildNames();
+  // SystemOptions::chaseLocalSteps: which instances may be chased (chaseable_), and the chase.
+  void chooseChaseable();
+  bool mayChase(const Config& c, int instance) const;
+  void chase(Config& c, int instance);
   std::uint32_t eventId(int channel, bool out, const Value& v) const;
   std::uint32_t outsideCarrier(const Channel& c, const Value& v) const;
   const std::vector<Binding>* bindingsOf(int instance, const LocalMove& m);
@@ -188,6 +196,13 @@ class System final : public RoboChartSystem {
   const Instantiation& inst_;
   SystemOptions options_;
   MachineStepper stepper_;
+  // Its own stepper: a chase runs while stepper_ is inside moves() (whose sink must not call
+  // back into it).
+  MachineStepper chaser_;
+  std::vector<bool> chaseable_;  // per instance
+  Config chased_;                 // a successor being chased (scratch, keeps its capacity)
+  std::vector<Frame> chaseStack_;
+  std::string chaseBefore_, chaseAfter_;
   Layout layout_;
   // Event names by id; in the concrete domain they grow as events of dynamic channels occur.
   mutable std::vector<std::string> names_;
@@ -361,7 +376,16 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
   bool internal = false;
   auto emit = [&](check::Label label, const Config& next) {
     if (label == check::kTau) internal = true;
-    encodeConfig(next, layout_, scratch_);
+    const Config* out = &next;
+    for (int i = 0; i < n; ++i)
+      if (mayChase(next, i)) {
+        if (out == &next) {
+          chased_ = next;
+          out = &chased_;
+        }
+        chase(chased_, i);
+      }
+    encodeConfig(*out, layout_, scratch_);
     callback(label, scratch_);
   };
   // The same for a successor that differs from `c` only in instance `i` and the tail (what
@@ -370,7 +394,14 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
     if (label == check::kTau) internal = true;
     const std::size_t begin = i == 0 ? 0 : segmentEnds_[i - 1];
     scratch_.assign(baseSegments_.data(), begin);
-    encodeStack(next.instances[i], scratch_);
+    // The other instances are as in `c`, already chased; only instance i may need it.
+    if (mayChase(next, i)) {
+      chased_ = next;
+      chase(chased_, i);
+      encodeStack(chased_.instances[i], scratch_);
+    } else {
+      encodeStack(next.instances[i], scratch_);
+    }
     scratch_.append(baseSegments_.data() + segmentEnds_[i], segmentEnds_[n - 1] - segmentEnds_[i]);
     encodeTail(next, layout_, scratch_);
     callback(label, scratch_);
@@ -654,9 +685,61 @@ void System::forEachSuccessor(std::string_view state, check::SuccessorCallback c
     if (can) {
       combined_ = c;
       for (int i = 0; i < n; ++i) stepper_.tock(combined_, i);
+      for (int i = 0; i < n; ++i) chase(combined_, i);  // a wait that ended goes on at once
       encodeConfig(combined_, layout_, scratch_);
       callback(s_->channels[s_->tockChannel].base, scratch_);
     }
+  }
+}
+
+void System::chooseChaseable() {
+  const std::size_t n = s_->instances.size();
+  chaseable_.assign(n, options_.chaseLocalSteps && !options_.observedClock && !options_.replay);
+  // An instance that uses a shared variable reads or writes the tail that other instances
+  // change: its steps are not independent of theirs.
+  for (const auto& users : s_->sharedUsers)
+    for (int user : users) chaseable_[user] = false;
+}
+
+// Cheap test first: only a frame in the middle of a step (at a junction, in an entry, exit or
+// transition action) can have a single internal move; stable states offer their triggers.
+bool System::mayChase(const Config& c, int instance) const {
+  if (!chaseable_[instance]) return false;
+  const auto& stack = c.instances[instance];
+  if (stack.empty()) return false;
+  switch (stack.back().mode) {
+    case Mode::AtPseudo:
+    case Mode::Entering:
+    case Mode::Exiting:
+    case Mode::Action: return true;
+    default: return false;
+  }
+}
+
+// Takes the instance's internal step while it is its only move. The step touches nothing
+// another instance reads or writes (chooseChaseable), so it commutes with every other move and
+// stays enabled until taken: taking it at once keeps traces, failures and divergences (the
+// configuration before it is unstable, so it refuses nothing). A cycle of such steps is left
+// as a cycle of states after kMaxChaseSteps, so divergence is still found.
+void System::chase(Config& c, int instance) {
+  constexpr int kMaxChaseSteps = 256;
+  for (int step = 0; step < kMaxChaseSteps && mayChase(c, instance); ++step) {
+    int count = 0;
+    bool silent = false;
+    chaser_.moves(c, instance, [&](const LocalMove& m, Config& next) {
+      if (++count > 1) return;
+      const bool hiddenEntered = m.kind == MoveKind::Entered &&
+                                 (s_->enteredChannels.empty() || s_->enteredChannels[instance][m.index] == kNone);
+      silent = m.kind == MoveKind::Tau || hiddenEntered;
+      if (silent) chaseStack_ = next.instances[instance];
+    });
+    if (count != 1 || !silent) return;
+    chaseBefore_.clear();
+    chaseAfter_.clear();
+    encodeStack(c.instances[instance], chaseBefore_);
+    encodeStack(chaseStack_, chaseAfter_);
+    if (chaseBefore_ == chaseAfter_) return;  // a step to itself
+    std::swap(c.instances[instance], chaseStack_);
   }
 }
 

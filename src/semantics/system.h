@@ -31,6 +31,14 @@ struct SystemOptions {
   // too large to enumerate gets event ids as its events occur. The traces are the same; the
   // τ-closures are smaller, and models with huge types can be replayed.
   bool replay = false;
+  // Chase local internal steps (decisions.md, docs/checker.md "Reductions"): a machine instance
+  // that reads and writes no shared state and whose only move is an internal step takes it at
+  // once, inside the step that led there, so the intermediate configuration is never a state.
+  // The step is independent of every other instance and cannot be disabled, so traces,
+  // failures, divergences, deadlocks and timelocks are those of the full system; what is lost
+  // are the intermediate states themselves (`is reachable` and `clock … is initialised` build
+  // their systems without it, and so do explore, animate and conform, which show states).
+  bool chaseLocalSteps = false;
 };
 
 // The configuration of one machine (or operation frame) in a state, for counter-examples,

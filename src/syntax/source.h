@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <deque>
 #include <vector>
 
 namespace rc {
@@ -55,7 +56,7 @@ class SourceManager {
     mutable std::vector<uint32_t> lineStarts;  // built lazily on first lookup
   };
   const std::vector<uint32_t>& lineStarts(FileId id) const;
-  std::vector<File> files_;
+  std::deque<File> files_;  // a deque: adding a file moves no other (short texts live inside their string)
 };
 
 }  // namespace rc

@@ -28,7 +28,10 @@ struct TempProject {
            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
-    for (auto& [name, text] : files) std::ofstream(dir / name) << text;
+    for (auto& [name, text] : files) {
+      std::filesystem::create_directories((dir / name).parent_path());
+      std::ofstream(dir / name) << text;
+    }
   }
   ~TempProject() { std::filesystem::remove_all(dir); }
   std::string path() const { return dir.string(); }

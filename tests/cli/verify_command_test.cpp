@@ -263,7 +263,8 @@ TEST(VerifyCommand, TimedOnlyAssertionHasOneResult) {
 TEST(VerifyCommand, MaxStatesStopsWithError) {
   TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
   int status = -1;
-  auto j = verifyJson(p.path() + " --only L1 --max-states 1", &status);
+  // Without the reduction Loop has two states (before and after its initial transition).
+  auto j = verifyJson(p.path() + " --only L1 --max-states 1 --no-reduction", &status);
   EXPECT_EQ(status, 1);
   const auto& a = j["assertions"][0];
   EXPECT_EQ(a["verdict"], "error") << a.dump(2);

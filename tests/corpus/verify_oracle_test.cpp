@@ -77,9 +77,10 @@ struct FolderRun {
   std::string out;
 };
 
-FolderRun verifyFolder(const std::string& folder) {
+FolderRun verifyFolder(const std::string& folder, const std::string& extraFlags = "") {
   const std::string cmd = std::string(RC_ROBOCHART_BIN) + " verify '" + folder +
-                          "' --format json --max-states 2000000 --no-warnings --allow-empty 2>/dev/null";
+                          "' --format json --max-states 2000000 --no-warnings --allow-empty " + extraFlags +
+                          " 2>/dev/null";
   FolderRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -158,6 +159,56 @@ TEST(VerifyOracle, EveryCorpusAssertionHoldsOrIsAKnownDisagreement) {
   std::string all;
   for (const auto& p : problems) all += "  " + p + "\n";
   EXPECT_TRUE(problems.empty()) << problems.size() << " problem(s):\n" << all;
+}
+
+// The reductions keep verdicts (issue 17): every corpus folder and example, verified with and
+// without them, gives the same verdict for every assertion and semantics, and the same visible
+// trace for every counter-example (the reduced search skips internal steps only).
+TEST(VerifyOracle, ReductionsKeepEveryVerdictAndCounterExample) {
+  const fs::path root = rc::testing::corpusDir() / "robochart-tests";
+  if (!fs::is_directory(root)) GTEST_SKIP() << "corpus not found at " << root;
+  std::vector<fs::path> folders;
+  for (const auto& entry : fs::directory_iterator(root))
+    if (entry.is_directory() && !kSkippedFolders.count(entry.path().filename().string())) folders.push_back(entry.path());
+  for (const auto& entry : fs::directory_iterator(fs::path(RC_SOURCE_DIR) / "examples"))
+    if (entry.is_directory()) folders.push_back(entry.path());
+  std::sort(folders.begin(), folders.end());
+  // (file, assertion, semantics) → "verdict trace".
+  auto outcomes = [](const FolderRun& run) {
+    std::map<std::string, std::string> out;
+    auto report = nlohmann::json::parse(run.out, nullptr, false);
+    if (report.is_discarded() || !report.contains("assertions")) return out;
+    for (const auto& a : report["assertions"]) {
+      const std::string key = a["file"].get<std::string>() + " " + a["name"].get<std::string>();
+      for (const auto& r : a["results"]) out[key + " " + r["semantics"].get<std::string>()] = r["verdict"];
+      if (!a["counterexample"].is_null()) out[key + " trace"] = a["counterexample"]["trace"].dump();
+    }
+    return out;
+  };
+  std::vector<std::string> problems;
+  std::size_t compared = 0, smaller = 0;
+  for (const auto& folder : folders) {
+    const FolderRun reduced = verifyFolder(folder.string());
+    const FolderRun full = verifyFolder(folder.string(), "--no-reduction");
+    const auto a = outcomes(reduced), b = outcomes(full);
+    if (a != b) {
+      for (const auto& [key, value] : b) {
+        auto it = a.find(key);
+        if (it == a.end() || it->second != value)
+          problems.push_back(key + ": without reductions " + value + ", with them " + (it == a.end() ? "missing" : it->second));
+      }
+    }
+    compared += b.size();
+    auto ra = nlohmann::json::parse(reduced.out, nullptr, false), rb = nlohmann::json::parse(full.out, nullptr, false);
+    if (!ra.is_discarded() && !rb.is_discarded() && ra.contains("assertions") && rb.contains("assertions"))
+      for (std::size_t k = 0; k < ra["assertions"].size() && k < rb["assertions"].size(); ++k)
+        if (ra["assertions"][k]["states"].get<std::uint64_t>() < rb["assertions"][k]["states"].get<std::uint64_t>()) ++smaller;
+  }
+  std::printf("compared %zu outcomes; %zu assertions searched fewer states with the reductions\n", compared, smaller);
+  EXPECT_GT(compared, 200u);
+  std::string all;
+  for (const auto& p : problems) all += "  " + p + "\n";
+  EXPECT_TRUE(problems.empty()) << problems.size() << " difference(s):\n" << all;
 }
 
 }  // namespace

@@ -31,9 +31,11 @@ inline const ast::Decl* findElement(const sema::Model& m, const std::string& qua
   return nullptr;
 }
 
-// `replay`: the system conform builds (SystemOptions::replay), not the checker's.
+// `replay`: the system conform builds (SystemOptions::replay), not the checker's. `chase`:
+// SystemOptions::chaseLocalSteps, as verify builds it for most checks.
 inline Built build(const std::string& rct, const std::string& element, bool timed,
-                   std::vector<std::pair<std::string, std::string>> sets = {}, bool replay = false) {
+                   std::vector<std::pair<std::string, std::string>> sets = {}, bool replay = false,
+                   bool chase = false) {
   Built b;
   b.project = sema::checkBuffers({{"model.rct", rct}});
   auto render = [&] {
@@ -60,6 +62,7 @@ inline Built build(const std::string& rct, const std::string& element, bool time
   SystemOptions opts;
   opts.timed = timed;
   opts.replay = replay;
+  opts.chaseLocalSteps = chase;
   b.system = buildSystem(b.project->model, *decl, *b.instantiation, opts, b.project->diags);
   if (!b.system) render();
   return b;
