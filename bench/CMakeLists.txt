@@ -48,7 +48,7 @@ if(Boost_FOUND)
                ${rc_movement_out}/generated/channels.h ${rc_movement_out}/generated/platform.h
                ${rc_movement_out}/generated/types.h ${rc_movement_out}/generated/functions.h
                ${rc_runtime_copies}
-    COMMAND $<TARGET_FILE:robochart> generate ${rc_movement_model} --module VCModule --no-warnings -o ${rc_movement_out}
+    COMMAND $<TARGET_FILE:robochart> generate ${rc_movement_model} --module VCModule --no-warnings --force -o ${rc_movement_out}
             --set turningPeriod=${rc_movement_turning_period} --set outPeriod=${rc_movement_out_period}
             --set batteryLife=${rc_movement_battery_life} --set stuckDist=${rc_movement_stuck_dist}
     COMMAND ${CMAKE_COMMAND} -E touch ${rc_movement_out}/generate.stamp

@@ -1,5 +1,5 @@
 // `robochart generate PATH... --module NAME -o DIR [--types native|exact] [--platform DIR]
-// [--set NAME=VALUE] [--seq-capacity N] [--no-warnings]`: a self-contained CMake project with the C++ code of one module
+// [--set NAME=VALUE] [--seq-capacity N] [--no-warnings] [--force]`: a self-contained CMake project with the C++ code of one module
 // (docs/generate.md). Generated files are rewritten; the user's platform files are written once.
 #include <fmt/format.h>
 #include <unistd.h>
@@ -25,6 +25,7 @@ struct GenerateCommandOptions {
   std::vector<std::string> sets;
   std::size_t seqCapacity = 16;
   bool noWarnings = false;
+  bool force = false;
 };
 
 int fail(const std::string& message, int status) {
@@ -60,7 +61,9 @@ int runGenerate(const GenerateCommandOptions& opt) {
     return kExitModelErrors;
   }
   std::vector<std::string> written, kept, errors;
-  codegen::writeProject(generated, opt.output, written, kept, errors);
+  codegen::WriteOptions writeOptions;
+  writeOptions.force = opt.force;
+  codegen::writeProject(generated, opt.output, writeOptions, written, kept, errors);
   for (const auto& e : errors) fmt::print(stderr, "robochart generate: error: {}\n", e);
   if (!errors.empty()) return kExitUsage;
   fmt::print(stderr, "generated {} in {}: {} file{} written, {} unchanged, {} user file{} kept\n",
@@ -87,6 +90,7 @@ void addGenerateCommand(CLI::App& app, Action& run) {
                   "native types: the most elements a sequence or set holds (default 16); more is reported at run time")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20));
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
+  cmd->add_flag("--force", opt->force, "write into a folder holding files generate did not write, overwriting them");
   cmd->callback([opt, &run] { run = [opt] { return runGenerate(*opt); }; });
 }
 

@@ -51,10 +51,22 @@ struct GeneratedProject {
 bool generateModule(const sema::Model& model, const ast::Decl& module, const GenerateOptions& options,
                     GeneratedProject& out, DiagnosticEngine& diags);
 
+struct WriteOptions {
+  // Write into a folder that holds files generate did not write, overwriting them.
+  bool force = false;
+};
+
 // Writes the project under `dir` (created as needed): generated files are rewritten, files
-// marked writeOnce are left alone when they exist. Messages (one per problem) in `errors`;
+// marked writeOnce are left alone when they exist. Refuses `/`, the home folder, a folder of
+// files generate did not write (no manifest) and any file that is not its own or lies behind a
+// symbolic link, unless `options.force` (links never). Messages (one per problem) in `errors`;
 // `written` / `kept` list what happened to each file.
-bool writeProject(const GeneratedProject& project, const std::string& dir, std::vector<std::string>& written,
-                  std::vector<std::string>& kept, std::vector<std::string>& errors);
+bool writeProject(const GeneratedProject& project, const std::string& dir, const WriteOptions& options,
+                  std::vector<std::string>& written, std::vector<std::string>& kept, std::vector<std::string>& errors);
+// The same with the default options.
+inline bool writeProject(const GeneratedProject& project, const std::string& dir, std::vector<std::string>& written,
+                         std::vector<std::string>& kept, std::vector<std::string>& errors) {
+  return writeProject(project, dir, WriteOptions{}, written, kept, errors);
+}
 
 }  // namespace rc::codegen
