@@ -332,7 +332,8 @@ int runSimulate(const SimulateOptions& opt) {
   const fs::path source = cache / "src";
   const fs::path binary = cache / "bin";
   std::vector<std::string> written, kept, errors;
-  codegen::writeProject(generated, source.string(), written, kept, errors);
+  // The cache is robochart's own folder (made by older versions without the manifest too).
+  codegen::writeProject(generated, source.string(), codegen::WriteOptions{.force = true}, written, kept, errors);
   for (const auto& e : errors) fmt::print(stderr, "robochart simulate: error: {}\n", e);
   if (!errors.empty()) return kExitUsage;
   if (!fs::exists(binary / "CMakeCache.txt")) {

@@ -173,7 +173,7 @@ class CorpusBuild {
       }
       const fs::path dir = root_ / m.target;
       std::vector<std::string> written, kept, errors;
-      if (!codegen::writeProject(generated, dir.string(), written, kept, errors)) {
+      if (!codegen::writeProject(generated, dir.string(), codegen::WriteOptions{.force = true}, written, kept, errors)) {
         m.generationError = "cannot write " + dir.string();
         continue;
       }
@@ -187,7 +187,7 @@ class CorpusBuild {
     std::vector<std::string> written, kept, errors;
     codegen::GeneratedProject top;
     top.files.push_back({"CMakeLists.txt", cmake, false});
-    codegen::writeProject(top, root_.string(), written, kept, errors);
+    codegen::writeProject(top, root_.string(), codegen::WriteOptions{.force = true}, written, kept, errors);
   }
 
   void build() {

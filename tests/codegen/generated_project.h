@@ -155,7 +155,8 @@ inline const BuiltProject& builtModel(const std::string& folder, const std::stri
   b.dir = testRoot() / (std::filesystem::path(folder).filename().string() + "-" + module + (exact ? "-exact" : "") +
                         (variant.empty() ? "" : "-variant" + std::to_string(std::hash<std::string>{}(variant) % 100000)));
   std::vector<std::string> written, kept, errors;
-  if (!codegen::writeProject(generated, b.dir.string(), written, kept, errors)) {
+  // The test's own work folder, kept between runs (and made before the manifest existed).
+  if (!codegen::writeProject(generated, b.dir.string(), codegen::WriteOptions{.force = true}, written, kept, errors)) {
     b.error = "cannot write the project";
     return b;
   }
