@@ -41,6 +41,7 @@ void encodeStack(const std::vector<Frame>& stack, std::string& out) {
   for (const Frame& f : stack) {
     if (&f != &stack.front()) {
       putVar(out, f.def);
+      putVar(out, f.parent);
       putInt(out, f.caller);
     }
     putInt(out, f.leaf);
@@ -67,6 +68,7 @@ void encodeStack(const std::vector<Frame>& stack, std::string& out) {
     for (auto d : f.deadlines) putVar(out, d);
     for (auto k : f.clocks) putVar(out, k);
     for (auto k : f.entryClocks) putVar(out, k);
+    for (auto k : f.enabledClocks) putVar(out, k);
     for (const Value& v : f.vars) encodeValue(v, out);
     for (const Value& v : f.params) encodeValue(v, out);
   }
@@ -107,6 +109,7 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c,
     for (std::size_t k = 0; k < n; ++k) {
       Frame& f = stack[k];
       f.def = k == 0 ? base : static_cast<int>(getVar(in));
+      f.parent = k == 0 ? -1 : static_cast<int>(getVar(in));
       f.caller = k == 0 ? -1 : static_cast<int>(getInt(in));
       const MachineDef& def = *defs[f.def];
       f.leaf = static_cast<int>(getInt(in));
@@ -142,6 +145,8 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c,
       for (auto& x : f.clocks) x = static_cast<std::int64_t>(getVar(in));
       f.entryClocks.resize(def.usesSinceEntry ? def.maxDepth : 0);
       for (auto& x : f.entryClocks) x = static_cast<std::int64_t>(getVar(in));
+      f.enabledClocks.resize(def.enabledSlots);
+      for (auto& x : f.enabledClocks) x = static_cast<std::int64_t>(getVar(in));
       f.vars.resize(def.variables.size());
       for (std::size_t i = 0; i < f.vars.size(); ++i)
         f.vars[i] = decodeValue(def.variableTypes[i], in, layout.concreteReals, *layout.model);

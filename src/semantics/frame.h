@@ -1,7 +1,12 @@
 // The run-time configuration of a system, decoded from a state's bytes: per machine instance a
-// stack of frames (the machine, then the operations it is running), the shared variables and
-// the asynchronous buffers. Encoding is canonical: fields that do not matter in a frame's mode
-// are always zero.
+// tree of frames (the machine at the root, an operation frame per running call, child of the
+// frame whose thread called it), the shared variables and the asynchronous buffers. Each thread
+// of a frame (its main thread, each during thread) has at most one call running, so every
+// thread runs its operations on a stack of its own, beside the other threads (RoboTool's CSP
+// makes each call a process of its own, run in parallel with the rest of the state). Encoding
+// is canonical: fields that do not matter in a frame's mode are always zero, and the frames of
+// an instance are stored in pre-order, the children of a frame ordered by the calling thread
+// (main first, then during threads by depth).
 #pragma once
 
 #include <cstdint>
@@ -41,7 +46,8 @@ struct Frame {
   int transition = kNone;  // Exiting / Action
   int exiting = kNone;     // Exiting
   int enterDepth = 0;      // Entering: depth of the first node entered by this transition
-  int caller = -1;         // an operation frame: the during thread (depth) below that called it, or -1 (main thread)
+  int parent = -1;         // an operation frame: the index of the calling frame in the instance's vector
+  int caller = -1;         // an operation frame: the parent's during thread (depth) that called it, or -1 (main thread)
   Thread main;
   // The value an output (or a visible `set_x` write) on the main thread will carry, fixed when
   // the thread reached it — in systems whose shared variables propagate (Config::copies), where
@@ -52,12 +58,15 @@ struct Frame {
   std::vector<std::int64_t> deadlines;     // remaining + 1; 0 = inactive
   std::vector<std::int64_t> clocks;
   std::vector<std::int64_t> entryClocks;   // per depth, when sinceEntry/deadlines are used
+  // Per transition with a deadline: the tocks it has been available for (its source entered
+  // and stable, its guard true), since it last became so; saturating at the clock bound.
+  std::vector<std::int64_t> enabledClocks;
   std::vector<Value> vars;
   std::vector<Value> params;
 };
 
 struct Config {
-  std::vector<std::vector<Frame>> instances;  // frame stacks, bottom = the machine itself
+  std::vector<std::vector<Frame>> instances;  // frame trees in pre-order, [0] = the machine itself
   std::vector<Value> shared;                  // shared variables of the system
   std::vector<std::optional<Value>> buffers;  // asynchronous connections
   // Shared variables used by several machines (or set by the platform) propagate (semantics.md
@@ -90,7 +99,7 @@ struct Layout {
 // tail (shared variables, buffers, clock flags), so a successor that differs from its source
 // in one instance only is encoded by re-encoding that instance's segment and the tail.
 void encodeConfig(const Config& c, const Layout& layout, std::string& out);
-// Appends the segment of one instance's frame stack.
+// Appends the segment of one instance's frame tree.
 void encodeStack(const std::vector<Frame>& stack, std::string& out);
 // Appends the tail.
 void encodeTail(const Config& c, const Layout& layout, std::string& out);

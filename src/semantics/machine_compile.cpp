@@ -268,7 +268,10 @@ class Compiler {
     }
     for (const auto& r : td.resets) t.resets.push_back(clockOf(r));
     t.deadline = td.deadline.get();
-    if (t.deadline) def_->usesSinceEntry = true;
+    if (t.deadline) {
+      def_->usesSinceEntry = true;
+      t.enabledSlot = def_->enabledSlots++;
+    }
     if (td.action) t.action = compileBlock(td.action.get());
     if (t.source != kNone) def_->nodes[t.source].outgoing.push_back(static_cast<int>(def_->transitions.size()));
     def_->transitions.push_back(std::move(t));

@@ -48,6 +48,7 @@ struct Transition {
   bool conditionReadsInput = false;
   std::vector<int> resets;                   // clock indices
   const ast::Expr* deadline = nullptr;
+  int enabledSlot = kNone;                   // with a deadline: its Frame::enabledClocks entry
   int action = kNone;                        // code block start
 };
 
@@ -121,6 +122,7 @@ struct MachineDef {
   std::map<const ast::Decl*, int> callIndex;
   int maxDepth = 1;            // number of node levels
   int deadlineSlots = 0;       // statement-deadline nesting
+  int enabledSlots = 0;        // transitions with a deadline (Frame::enabledClocks)
   bool hasDuring = false;
   bool usesSinceEntry = false; // sinceEntry or transition deadlines: per-level entry counters
   std::int64_t clockCap = 11;  // clocks saturate here (largest compared constant + 1)

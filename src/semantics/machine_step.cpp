@@ -1,6 +1,10 @@
 // The step rules of one machine instance. A frame runs one thing at a time on its main thread
 // (entry, exit and transition actions, which run to completion) while the during actions of
-// entered states run on their own threads and can be interrupted by any enabled transition.
+// entered states run on their own threads, beside it, and can be interrupted by any enabled
+// transition out of their state or an enclosing one. An operation a thread calls runs in a
+// frame of its own, a child of the caller's frame in the instance's frame tree: the calling
+// thread waits for it, every other thread goes on, and a transition that exits the state
+// whose during action called it abandons it (with everything it called in turn).
 // After every move the frame is settled: deterministic internal instructions (assignments,
 // conditionals, clock resets, the ends of actions) run at once, so that a move stops only
 // where the outside world or a choice is involved.
@@ -32,20 +36,80 @@ int callerVariable(const MachineDef& caller, const MachineDef& operation, const 
 // machine's clock C through an interface).
 std::pair<std::size_t, int> clockOwner(const std::vector<Frame>& stack, std::size_t k, int slot,
                                        const std::vector<std::unique_ptr<MachineDef>>& defs) {
-  while (k > 0) {
+  while (stack[k].parent >= 0) {
     const MachineDef& def = *defs[stack[k].def];
     if (slot < 0 || static_cast<std::size_t>(slot) >= def.clockRequired.size() || !def.clockRequired[slot]) break;
     const ast::Decl* clock = def.clocks[slot];
-    const MachineDef& below = *defs[stack[k - 1].def];
+    const std::size_t parent = static_cast<std::size_t>(stack[k].parent);
+    const MachineDef& below = *defs[stack[parent].def];
     int found = kNone;
     if (auto it = below.clockIndex.find(clock); it != below.clockIndex.end()) found = it->second;
     for (std::size_t i = 0; found == kNone && i < below.clocks.size(); ++i)
       if (below.clocks[i]->name.text == clock->name.text) found = static_cast<int>(i);
     if (found == kNone) break;
-    --k;
+    k = parent;
     slot = found;
   }
   return {k, slot};
+}
+
+// --- the frame tree (frame.h): pre-order, a frame's children ordered by the calling thread ---
+
+// The child of frame k that thread `thread` of k called (-1: its main thread), or -1.
+int childOf(const std::vector<Frame>& tree, int k, int thread) {
+  for (std::size_t j = static_cast<std::size_t>(k) + 1; j < tree.size(); ++j)
+    if (tree[j].parent == k && tree[j].caller == thread) return static_cast<int>(j);
+  return -1;
+}
+
+// One past the last frame of the subtree rooted at k: in pre-order a subtree is contiguous,
+// and the first frame after it has a parent before k.
+std::size_t subtreeEnd(const std::vector<Frame>& tree, std::size_t k) {
+  std::size_t end = k + 1;
+  while (end < tree.size() && tree[end].parent >= static_cast<int>(k)) ++end;
+  return end;
+}
+
+// Removes frame k and everything it called.
+void eraseSubtree(std::vector<Frame>& tree, std::size_t k) {
+  const std::size_t end = subtreeEnd(tree, k);
+  const int removed = static_cast<int>(end - k);
+  tree.erase(tree.begin() + static_cast<std::ptrdiff_t>(k), tree.begin() + static_cast<std::ptrdiff_t>(end));
+  for (std::size_t j = k; j < tree.size(); ++j)
+    if (tree[j].parent >= static_cast<int>(end)) tree[j].parent -= removed;
+}
+
+// Abandons the calls of frame k's during threads at depth `fromDepth` and deeper.
+void abandonDuringCalls(std::vector<Frame>& tree, std::size_t k, int fromDepth) {
+  for (std::size_t j = k + 1; j < tree.size();) {
+    if (tree[j].parent < static_cast<int>(k)) break;  // past k's subtree
+    if (tree[j].parent == static_cast<int>(k) && tree[j].caller >= fromDepth) {
+      eraseSubtree(tree, j);
+    } else {
+      j = tree[j].parent == static_cast<int>(k) ? subtreeEnd(tree, j) : j + 1;
+    }
+  }
+}
+
+// Inserts `f` as the child of frame `parent` called by `thread`, where the canonical order puts
+// it; returns its index.
+std::size_t insertChild(std::vector<Frame>& tree, std::size_t parent, int thread, Frame&& f) {
+  std::size_t pos = parent + 1;
+  while (pos < tree.size() && tree[pos].parent == static_cast<int>(parent) && tree[pos].caller < thread)
+    pos = subtreeEnd(tree, pos);
+  for (std::size_t j = pos; j < tree.size(); ++j)
+    if (tree[j].parent >= static_cast<int>(pos)) ++tree[j].parent;
+  f.parent = static_cast<int>(parent);
+  f.caller = thread;
+  tree.insert(tree.begin() + static_cast<std::ptrdiff_t>(pos), std::move(f));
+  return pos;
+}
+
+// How many calls deep frame k is.
+int callDepth(const std::vector<Frame>& tree, int k) {
+  int n = 0;
+  for (; tree[k].parent >= 0; k = tree[k].parent) ++n;
+  return n;
 }
 
 }  // namespace
@@ -56,7 +120,7 @@ class MachineStepper::Env final : public Environment {
   Env(MachineStepper& s, const Config& c, int instance) : s_(s), c_(c), instance_(instance) {}
 
   bool lookup(const Decl* decl, Value& out) override {
-    const Frame& f = c_.instances[instance_].back();
+    const Frame& f = c_.instances[instance_][s_.focus_];
     const MachineDef& def = s_.defOf(f);
     if (auto it = def.variableIndex.find(decl); it != def.variableIndex.end()) {
       out = f.vars[it->second];
@@ -69,10 +133,11 @@ class MachineStepper::Env final : public Environment {
     // An operation reads the variables of the machine that called it (the same declaration,
     // reached through a shared interface).
     auto& stack = c_.instances[instance_];
-    for (std::size_t k = stack.size() - 1; k-- > 0;) {
-      const int index = callerVariable(s_.defOf(stack[k]), s_.defOf(stack[k + 1]), decl);
+    for (int k = s_.focus_; stack[k].parent >= 0; k = stack[k].parent) {
+      const Frame& caller = stack[stack[k].parent];
+      const int index = callerVariable(s_.defOf(caller), s_.defOf(stack[k]), decl);
       if (index != kNone) {
-        out = stack[k].vars[index];
+        out = caller.vars[index];
         return true;
       }
     }
@@ -93,19 +158,19 @@ class MachineStepper::Env final : public Environment {
     return false;
   }
   std::int64_t since(const Decl* clock) override {
-    const Frame& f = c_.instances[instance_].back();
+    const Frame& f = c_.instances[instance_][s_.focus_];
     const MachineDef& def = s_.defOf(f);
     if (clock == s_.setup_.observedClock && !c_.clockResetSeen) s_.readBeforeReset_ = true;
     if (!s_.setup_.timed) return 0;
     auto it = def.clockIndex.find(clock);
     if (it == def.clockIndex.end()) return 0;
     auto& stack = c_.instances[instance_];
-    auto [k, slot] = clockOwner(stack, stack.size() - 1, it->second, *s_.setup_.defs);
+    auto [k, slot] = clockOwner(stack, static_cast<std::size_t>(s_.focus_), it->second, *s_.setup_.defs);
     return stack[k].clocks[slot];
   }
   std::int64_t sinceEntry(const Decl* state) override {
     if (!s_.setup_.timed) return 0;
-    const Frame& f = c_.instances[instance_].back();
+    const Frame& f = c_.instances[instance_][s_.focus_];
     const MachineDef& def = s_.defOf(f);
     auto it = def.nodeIndex.find(state);
     if (it == def.nodeIndex.end() || f.entryClocks.empty()) return 0;
@@ -121,7 +186,7 @@ class MachineStepper::Env final : public Environment {
 // A scratch Config from the pool, holding a copy of `from` until it goes out of scope.
 class MachineStepper::Scratch {
  public:
-  Scratch(MachineStepper& s, const Config& from, int instance) : s_(s) {
+  Scratch(MachineStepper& s, const Config& from, int instance) : s_(s), focus_(s.focus_) {
     if (s_.scratchDepth_ == s_.scratchPool_.size()) {
       s_.scratchPool_.emplace_back();
       s_.scratchPool_.back().config = std::make_unique<Config>();
@@ -146,13 +211,19 @@ class MachineStepper::Scratch {
       slot.generation = 0;
     }
   }
-  ~Scratch() { --s_.scratchDepth_; }
+  // The move built in the scratch may have called or returned (moving the focus): the next
+  // move is built from the same source frame.
+  ~Scratch() {
+    --s_.scratchDepth_;
+    s_.focus_ = focus_;
+  }
   Scratch(const Scratch&) = delete;
   Scratch& operator=(const Scratch&) = delete;
   Config& config() { return *config_; }
 
  private:
   MachineStepper& s_;
+  int focus_;
   Config* config_;
 };
 
@@ -235,6 +306,7 @@ bool MachineStepper::completeInput(Config& next, int instance, const LocalMove& 
   }
   if (!member) return false;
   const Value& value = *member;
+  focus_ = move.frame;
   Frame& f = top(next, instance);
   const MachineDef& def = defOf(f);
   switch (move.deferred) {
@@ -289,6 +361,7 @@ void MachineStepper::start(Config& c, int instance, int def, std::vector<Value> 
   f.deadlines.assign(d.deadlineSlots, 0);
   f.clocks.assign(d.clocks.size(), 0);
   f.entryClocks.assign(d.usesSinceEntry ? d.maxDepth : 0, 0);
+  f.enabledClocks.assign(d.enabledSlots, 0);
   f.vars.resize(d.variables.size());
   for (std::size_t i = 0; i < d.variables.size(); ++i)
     f.vars[i] = setup_.instantiation->domain().defaultValue(d.variableTypes[i]);
@@ -296,7 +369,13 @@ void MachineStepper::start(Config& c, int instance, int def, std::vector<Value> 
   for (std::size_t i = f.params.size(); i < d.params.size(); ++i)
     f.params.push_back(setup_.instantiation->domain().defaultValue(d.paramTypes[i]));
   f.params.resize(d.params.size());
-  c.instances[instance].push_back(std::move(f));
+  auto& tree = c.instances[instance];
+  if (tree.empty()) {
+    tree.push_back(std::move(f));
+    focus_ = 0;
+  } else {
+    focus_ = static_cast<int>(insertChild(tree, static_cast<std::size_t>(focus_), caller, std::move(f)));
+  }
   // Initialisers run in declaration order when the machine starts.
   for (std::size_t i = 0; i < d.variables.size(); ++i)
     if (d.variables[i]->init) {
@@ -332,6 +411,7 @@ void MachineStepper::announceMove(const Config& c, int instance, const Sink& sin
   LocalMove move;
   move.kind = MoveKind::Entered;
   move.def = f.def;
+  move.frame = focus_;
   move.index = f.exiting;
   const int parent = def.nodes[f.exiting].parent;
   if (parent != kNone && def.nodes[parent].depth >= f.enterDepth) {
@@ -467,10 +547,11 @@ bool MachineStepper::assignName(Config& c, int instance, const QualifiedName& na
     return true;
   }
   auto& stack = c.instances[instance];
-  for (std::size_t k = stack.size() - 1; k-- > 0;) {
-    const int index = callerVariable(defOf(stack[k]), defOf(stack[k + 1]), d);
+  for (int k = focus_; stack[k].parent >= 0; k = stack[k].parent) {
+    Frame& caller = stack[stack[k].parent];
+    const int index = callerVariable(defOf(caller), defOf(stack[k]), d);
     if (index != kNone) {
-      stack[k].vars[index] = v;
+      caller.vars[index] = v;
       return true;
     }
   }
@@ -554,7 +635,7 @@ bool MachineStepper::execSilent(Config& c, int instance, Thread& thread, const I
       Frame& f = top(c, instance);
       if (in.slot < static_cast<int>(f.clocks.size())) {
         auto& stack = c.instances[instance];
-        auto [k, slot] = clockOwner(stack, stack.size() - 1, in.slot, *setup_.defs);
+        auto [k, slot] = clockOwner(stack, static_cast<std::size_t>(focus_), in.slot, *setup_.defs);
         stack[k].clocks[slot] = 0;
       }
       if (setup_.observedClock && defOf(f).clocks[in.slot] == setup_.observedClock) c.clockResetSeen = true;
@@ -583,7 +664,7 @@ bool MachineStepper::execSilent(Config& c, int instance, Thread& thread, const I
 bool MachineStepper::settle(Config& c, int instance) {
   for (int guard = 0; guard < 100000; ++guard) {
     auto& stack = c.instances[instance];
-    Frame& f = stack.back();
+    Frame& f = stack[focus_];
     const MachineDef& def = defOf(f);
     switch (f.mode) {
       case Mode::Stable:
@@ -595,12 +676,17 @@ bool MachineStepper::settle(Config& c, int instance) {
       case Mode::Done:
         return true;
       case Mode::Terminating:
-        if (stack.size() > 1) {  // an operation returns to its caller
-          int caller = f.caller;
-          stack.pop_back();
-          if (caller < 0) ++stack.back().main.pc;
-          else ++stack.back().during[caller].pc;
-          continue;
+        if (f.parent >= 0) {  // an operation returns to the thread that called it
+          const int caller = f.caller;
+          const int parent = f.parent;
+          eraseSubtree(stack, static_cast<std::size_t>(focus_));
+          focus_ = parent;
+          if (caller < 0) {
+            ++stack[parent].main.pc;
+            continue;  // the caller's main thread goes on
+          }
+          ++stack[parent].during[caller].pc;
+          return normalizeDuring(c, instance, caller);
         }
         if (def.isOperation) f.mode = Mode::Done;  // an operation ends with ✓, no `terminate`
         return true;
@@ -615,7 +701,7 @@ bool MachineStepper::settle(Config& c, int instance) {
     const bool visibleWrite = in.op == OpCode::Assign && visibleWriteSlot(c, instance, in) != kNone;
     if (setup_.latchOutputs && (visibleWrite || (in.op == OpCode::Output && in.expr)) && !f.latched) {
       Value v;
-      if (eval(c, instance, *in.expr, v)) c.instances[instance].back().latched = std::move(v);
+      if (eval(c, instance, *in.expr, v)) top(c, instance).latched = std::move(v);
     }
     if (visibleWrite) return true;  // a visible set_x: a move
     switch (in.op) {
@@ -634,7 +720,7 @@ bool MachineStepper::settle(Config& c, int instance) {
         if (f.main.wait > 0) return true;
         Value v;
         if (!eval(c, instance, *in.expr, v)) return false;
-        Frame& g = c.instances[instance].back();
+        Frame& g = top(c, instance);
         if (v.kind == ValueKind::Set) return true;  // a choice of durations: moves() offers it
         std::int64_t n = static_cast<std::int64_t>(v.asDouble());
         if (n <= 0) {
@@ -645,7 +731,8 @@ bool MachineStepper::settle(Config& c, int instance) {
         return true;
       }
       case OpCode::CallDefined: {
-        if (stack.size() > 16) {
+        if (childOf(stack, focus_, -1) >= 0) return true;  // the main thread waits for its call
+        if (callDepth(stack, focus_) >= 16) {
           fail("operation calls nest more than 16 deep (recursion is not supported)", in.range);
           return false;
         }
@@ -659,10 +746,14 @@ bool MachineStepper::settle(Config& c, int instance) {
         return true;  // start() settled the new frame
       }
       default: {
-        Frame& g = c.instances[instance].back();
-        Thread t = g.main;
+        // Beside other threads, a statement that reads or writes the memory is a step of its
+        // own (mainMoves offers it): a thread beside it may read or write in between.
+        if ((in.op == OpCode::Assign || in.op == OpCode::JumpIfFalse || in.op == OpCode::Reset) &&
+            !mainRunsAlone(c, instance))
+          return true;
+        Thread t = top(c, instance).main;
         if (!execSilent(c, instance, t, in)) return false;
-        c.instances[instance].back().main = t;
+        top(c, instance).main = t;
         continue;
       }
     }
@@ -702,14 +793,23 @@ void MachineStepper::fire(Config& c, int instance, int transition) {
   for (int k : t.resets) {
     if (k < static_cast<int>(f.clocks.size())) {
       auto& stack = c.instances[instance];
-      auto [frame, slot] = clockOwner(stack, stack.size() - 1, k, *setup_.defs);
+      auto [frame, slot] = clockOwner(stack, static_cast<std::size_t>(focus_), k, *setup_.defs);
       stack[frame].clocks[slot] = 0;
     }
     if (setup_.observedClock && def.clocks[k] == setup_.observedClock) c.clockResetSeen = true;
   }
   const int sourceDepth = def.nodes[t.source].depth;
   for (std::size_t d = sourceDepth; d < f.during.size(); ++d) f.during[d] = Thread{};
+  // The during actions of the states it exits are abandoned, with the operations they called;
+  // those of the states around the source go on (the frame tree keeps them).
+  if (c.instances[instance].size() > 1)
+    abandonDuringCalls(c.instances[instance], static_cast<std::size_t>(focus_), sourceDepth);
   std::fill(f.deadlines.begin(), f.deadlines.end(), 0);
+  // The deadlines of the transitions out of the states it exits start again when they are
+  // entered again.
+  if (!f.enabledClocks.empty())
+    for (const Transition& u : def.transitions)
+      if (u.enabledSlot != kNone && def.nodes[u.source].depth >= sourceDepth) f.enabledClocks[u.enabledSlot] = 0;
   const int targetDepth = def.nodes[t.target].depth;
   f.enterDepth = f.mode == Mode::Stable ? targetDepth : std::min(f.enterDepth, targetDepth);
   f.mode = Mode::Exiting;
@@ -720,7 +820,7 @@ void MachineStepper::fire(Config& c, int instance, int transition) {
 }
 
 void MachineStepper::offerTransition(const Config& c, int instance, int transition, const Sink& sink) {
-  const Frame& f = c.instances[instance].back();
+  const Frame& f = top(c, instance);
   const MachineDef& def = defOf(f);
   const Transition& t = def.transitions[transition];
   // The guard is probed on `c` itself; what probing records (a read of the observed clock
@@ -729,6 +829,7 @@ void MachineStepper::offerTransition(const Config& c, int instance, int transiti
   if (!enabledConst(c, instance, f, transition, readBeforeReset)) return;
   LocalMove move;
   move.def = f.def;
+  move.frame = focus_;
   move.index = t.event;
   auto emit = [&](const Value* input) {
     Scratch nextScratch(*this, c, instance);
@@ -798,12 +899,12 @@ void MachineStepper::offerTransition(const Config& c, int instance, int transiti
 int MachineStepper::visibleWriteSlot(const Config& c, int instance, const Instr& in) {
   if (setup_.visibleSlots.empty() || in.op != OpCode::Assign || !in.lhs) return kNone;
   const Decl* d = resolve(in.lhs->base).decl;
-  const Frame& f = c.instances[instance].back();
+  const Frame& f = top(c, instance);
   const MachineDef& def = defOf(f);
   if (def.variableIndex.count(d) || def.paramIndex.count(d)) return kNone;
   const auto& stack = c.instances[instance];
-  for (std::size_t k = stack.size() - 1; k-- > 0;)
-    if (callerVariable(defOf(stack[k]), defOf(stack[k + 1]), d) != kNone) return kNone;
+  for (int k = focus_; stack[k].parent >= 0; k = stack[k].parent)
+    if (callerVariable(defOf(stack[stack[k].parent]), defOf(stack[k]), d) != kNone) return kNone;
   auto it = setup_.sharedSlots.find(d);
   if (it == setup_.sharedSlots.end() || !setup_.visibleSlots[it->second]) return kNone;
   return it->second;
@@ -827,6 +928,7 @@ void MachineStepper::visibleWriteMove(const Config& c, int instance, int depth, 
   LocalMove move;
   move.kind = MoveKind::Set;
   move.def = f.def;
+  move.frame = focus_;
   move.index = slot;
   const int copy = copyOf(instance, slot);  // the whole variable (a field write changes part of it)
   move.value = copy >= 0 ? next.copies[copy].value : next.shared[slot];
@@ -836,17 +938,48 @@ void MachineStepper::visibleWriteMove(const Config& c, int instance, int depth, 
   sink(move, next);
 }
 
+bool MachineStepper::mainRunsAlone(const Config& c, int instance) const {
+  const auto& tree = c.instances[instance];
+  for (std::size_t k = 0; k < tree.size(); ++k) {
+    if (k > 0 && tree[k].caller >= 0) return false;
+    for (const Thread& t : tree[k].during)
+      if (t.pc != kNoPc) return false;
+  }
+  return true;
+}
+
+void MachineStepper::mainSilentMove(const Config& c, int instance, const Sink& sink) {
+  Scratch nextScratch(*this, c, instance);
+  Config& next = nextScratch.config();
+  Frame& f = top(next, instance);
+  Thread t = f.main;
+  if (!execSilent(next, instance, t, defOf(f).code[t.pc])) return;
+  top(next, instance).main = t;
+  settle(next, instance);
+  LocalMove move;
+  move.kind = MoveKind::Tau;
+  move.def = top(c, instance).def;
+  move.frame = focus_;
+  sink(move, next);
+}
+
 void MachineStepper::mainMoves(const Config& c, int instance, const Sink& sink) {
-  const Frame& f = c.instances[instance].back();
+  const Frame& f = top(c, instance);
   const MachineDef& def = defOf(f);
   if (f.main.pc == kNoPc) return;
   const Instr& in = def.code[f.main.pc];
   LocalMove move;
   move.def = f.def;
+  move.frame = focus_;
   move.index = in.event;
   switch (in.op) {
     case OpCode::Assign:
-      visibleWriteMove(c, instance, -1, sink);
+      if (visibleWriteSlot(c, instance, in) != kNone) visibleWriteMove(c, instance, -1, sink);
+      else mainSilentMove(c, instance, sink);
+      return;
+    case OpCode::JumpIfFalse:
+    case OpCode::Reset:
+      mainSilentMove(c, instance, sink);
       return;
     case OpCode::Output: {
       Scratch nextScratch(*this, c, instance);
@@ -977,13 +1110,18 @@ bool MachineStepper::normalizeDuring(Config& c, int instance, int depth) {
 }
 
 void MachineStepper::duringMoves(const Config& c, int instance, int depth, const Sink& sink) {
-  const Frame& f = c.instances[instance].back();
+  const Frame& f = top(c, instance);
   const MachineDef& def = defOf(f);
   const Thread& thread = f.during[depth];
   if (thread.pc == kNoPc) return;
   const Instr& in = def.code[thread.pc];
+  // A thread that called an operation waits for it (the call's frame moves instead).
+  if (in.op == OpCode::CallDefined && c.instances[instance].size() > 1 &&
+      childOf(c.instances[instance], focus_, depth) >= 0)
+    return;
   LocalMove move;
   move.def = f.def;
+  move.frame = focus_;
   move.index = in.event;
   auto finish = [&](Config& next) {
     ++top(next, instance).during[depth].pc;
@@ -1051,9 +1189,10 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
       return;
     }
     case OpCode::CallDefined: {
-      // The operation runs on top of the machine; transitions of the machine can still
-      // interrupt it (moves() offers them), as they interrupt the rest of the during action.
-      if (c.instances[instance].size() > 16) {
+      // The operation runs in a frame of its own beside the frame's other threads; the
+      // transitions that exit this state abandon it (fire()), as they abandon the rest of the
+      // during action.
+      if (callDepth(c.instances[instance], focus_) >= 16) {
         fail("operation calls nest more than 16 deep (recursion is not supported)", in.range);
         return;
       }
@@ -1107,30 +1246,25 @@ void MachineStepper::duringMoves(const Config& c, int instance, int depth, const
 }
 
 void MachineStepper::moves(const Config& c, int instance, const Sink& sink) {
-  const Frame& f = c.instances[instance].back();
-  const MachineDef& def = defOf(f);
-  // An operation called from a during action can be interrupted by the transitions of the
-  // frames below it, which abandon the operation.
-  // Every frame that called from a during action (its caller's `caller` mark) can be
-  // interrupted, whatever the frames above it called from their own actions.
-  if (c.instances[instance].size() > 1) {
-    bool interruptible = false;
-    for (std::size_t k = 1; k < c.instances[instance].size(); ++k)
-      interruptible = interruptible || c.instances[instance][k].caller >= 0;
-    if (interruptible) {
-      Scratch belowScratch(*this, c, instance);
-      Config& below = belowScratch.config();
-      auto& stack = below.instances[instance];
-      while (stack.size() > 1) {
-        const bool calledFromDuring = stack.back().caller >= 0;
-        stack.pop_back();
-        const Frame& g = stack.back();
-        if (calledFromDuring && g.mode == Mode::Stable)
-          for (int n : pathOf(g))
-            for (int t : defOf(g).nodes[n].outgoing) offerTransition(below, instance, t, sink);
-      }
-    }
+  // Every frame of the tree moves on its own threads: the machine, and each operation running
+  // for one of its threads (or for a thread of an operation, and so on).
+  const std::size_t frames = c.instances[instance].size();
+  for (std::size_t k = 0; k < frames; ++k) {
+    focus_ = static_cast<int>(k);
+    frameMoves(c, instance, sink);
   }
+  focus_ = 0;
+}
+
+void MachineStepper::frameMoves(const Config& c, int instance, const Sink& sink) {
+  const Frame& f = top(c, instance);
+  const MachineDef& def = defOf(f);
+  // The during threads of the states that stay entered run beside the main thread, whatever
+  // it does (an inner state's entry action, an inner transition): semantics.md §4.2, a
+  // composite's during action runs in parallel with its body.
+  auto during = [&] {
+    for (std::size_t d = 0; d < f.during.size(); ++d) duringMoves(c, instance, static_cast<int>(d), sink);
+  };
   switch (f.mode) {
     case Mode::AtPseudo: {
       for (int t : def.nodes[f.leaf].outgoing) offerTransition(c, instance, t, sink);
@@ -1138,21 +1272,25 @@ void MachineStepper::moves(const Config& c, int instance, const Sink& sink) {
       for (int n = def.nodes[f.leaf].parent; n != kNone; n = def.nodes[n].parent)
         if (def.nodes[n].depth < f.enterDepth)
           for (int t : def.nodes[n].outgoing) offerTransition(c, instance, t, sink);
+      during();
       return;
     }
     case Mode::Stable: {
       for (int n = f.leaf; n != kNone; n = def.nodes[n].parent)
         for (int t : def.nodes[n].outgoing) offerTransition(c, instance, t, sink);
-      for (std::size_t d = 0; d < f.during.size(); ++d) duringMoves(c, instance, static_cast<int>(d), sink);
+      during();
       return;
     }
     case Mode::Entering:
     case Mode::Exiting:
     case Mode::Action:
-      mainMoves(c, instance, sink);
+      // A main thread that called an operation waits for it.
+      if (c.instances[instance].size() == 1 || childOf(c.instances[instance], focus_, -1) < 0)
+        mainMoves(c, instance, sink);
+      during();
       return;
     case Mode::Terminating: {
-      if (c.instances[instance].size() != 1 || def.isOperation) return;
+      if (focus_ != 0 || def.isOperation) return;
       Scratch nextScratch(*this, c, instance);
       Config& next = nextScratch.config();
       top(next, instance).mode = Mode::Done;
@@ -1176,8 +1314,30 @@ bool MachineStepper::canTock(const Config& c, int instance) {
   for (const Frame& f : stack)
     for (auto d : f.deadlines)
       if (d == 1) return false;  // a deadline has expired: time stops (timelock)
-  const Frame& f = stack.back();
+  bool can = true;
+  for (std::size_t k = 0; can && k < stack.size(); ++k) {
+    focus_ = static_cast<int>(k);
+    can = frameCanTock(c, instance);
+  }
+  focus_ = 0;
+  return can;
+}
+
+bool MachineStepper::frameCanTock(const Config& c, int instance) {
+  const auto& stack = c.instances[instance];
+  const Frame& f = top(c, instance);
   const MachineDef& def = defOf(f);
+  // Urgent steps of the during threads: platform calls, visible writes, waits to start.
+  auto duringLetsTimePass = [&] {
+    for (const Thread& t : f.during) {
+      if (t.pc == kNoPc) continue;
+      const Instr& in = def.code[t.pc];
+      if (in.op == OpCode::CallUndefined) return false;
+      if (in.op == OpCode::Assign && visibleWriteSlot(c, instance, in) != kNone) return false;  // urgent
+      if (in.op == OpCode::Wait && t.wait == 0) return false;
+    }
+    return true;
+  };
   switch (f.mode) {
     case Mode::Done:
     case Mode::Announcing:  // urgent, as the hidden `entered` it stands for
@@ -1185,65 +1345,99 @@ bool MachineStepper::canTock(const Config& c, int instance) {
     case Mode::Entering:
     case Mode::Exiting:
     case Mode::Action: {
+      if (!duringLetsTimePass()) return false;
       if (f.main.pc == kNoPc) return false;
       const Instr& in = def.code[f.main.pc];
       if (in.op == OpCode::Output || in.op == OpCode::Input) return true;
       if (in.op == OpCode::Wait) return f.main.wait > 0;
+      // A call in progress: the operation's frame decides.
+      if (in.op == OpCode::CallDefined) return stack.size() > 1 && childOf(stack, focus_, -1) >= 0;
       return false;  // urgent: platform calls (semantics.md §6.3) and internal steps
     }
     case Mode::Stable: {
-      for (const Thread& t : f.during) {
-        if (t.pc == kNoPc) continue;
-        const Instr& in = def.code[t.pc];
-        if (in.op == OpCode::CallUndefined) return false;
-        if (in.op == OpCode::Assign && visibleWriteSlot(c, instance, in) != kNone) return false;  // urgent
-        if (in.op == OpCode::Wait && t.wait == 0) return false;
-      }
-      // A transition deadline `<{d}`: the trigger must happen within d units of the source
-      // being entered while the transition is enabled (docs/semantics-notes.md).
+      if (!duringLetsTimePass()) return false;
+      // A transition deadline `<{d}`: the trigger must happen within d units of the
+      // transition becoming available (semantics.md §6.5, docs/semantics-notes.md).
       bool ignored = false;  // probing records nothing here (the old code probed a copy)
-      for (int n : pathOf(f))
-        for (int ti : def.nodes[n].outgoing) {
-          const Transition& t = def.transitions[ti];
-          if (!t.deadline || f.entryClocks.empty()) continue;
-          Value d;
-          if (!evalConst(c, instance, *t.deadline, d, ignored)) continue;
-          if (enabledConst(c, instance, f, ti, ignored) &&
-              f.entryClocks[def.nodes[t.source].depth] >= static_cast<std::int64_t>(d.asDouble()))
-            return false;
-        }
+      if (def.enabledSlots > 0)
+        for (int n = f.leaf; n != kNone; n = def.nodes[n].parent)
+          for (int ti : def.nodes[n].outgoing) {
+            const Transition& t = def.transitions[ti];
+            if (t.enabledSlot == kNone) continue;
+            Value d;
+            if (!evalConst(c, instance, *t.deadline, d, ignored)) continue;
+            if (f.enabledClocks[t.enabledSlot] >= static_cast<std::int64_t>(d.asDouble()) &&
+                enabledConst(c, instance, f, ti, ignored))
+              return false;
+          }
       return true;
     }
     case Mode::AtPseudo:
+      return duringLetsTimePass();
     case Mode::Terminating:
       return true;
   }
   return true;
 }
 
+// Before a tock: each transition with a deadline counts the tock if it is available now (its
+// source entered and stable, its guard true), else starts again from zero.
+void MachineStepper::countAvailableDeadlineTransitions(Config& c, int instance) {
+  Frame& f = top(c, instance);
+  const MachineDef& def = defOf(f);
+  bool ignored = false;
+  for (const Transition& t : def.transitions) {
+    if (t.enabledSlot == kNone) continue;
+    bool available = false;
+    if (f.mode == Mode::Stable)
+      for (int n = f.leaf; n != kNone && !available; n = def.nodes[n].parent) available = n == t.source;
+    const int index = static_cast<int>(&t - def.transitions.data());
+    if (available) available = enabledConst(c, instance, f, index, ignored);
+    // Saturates at the deadline: beyond it only "expired" matters.
+    std::int64_t cap = std::max<std::int64_t>(def.clockCap, 1);
+    Value d;
+    if (available && evalConst(c, instance, *t.deadline, d, ignored))
+      cap = std::max<std::int64_t>(1, static_cast<std::int64_t>(d.asDouble()));
+    auto& k = top(c, instance).enabledClocks[t.enabledSlot];
+    k = available ? std::min<std::int64_t>(k + 1, cap) : 0;
+  }
+}
+
 void MachineStepper::tock(Config& c, int instance) {
   auto& stack = c.instances[instance];
-  for (Frame& f : stack) {
+  bool resettle = false;
+  for (std::size_t k = 0; k < stack.size(); ++k) {
+    focus_ = static_cast<int>(k);
+    Frame& f = stack[k];
     const MachineDef& def = defOf(f);
-    for (auto& k : f.clocks) k = std::min<std::int64_t>(k + 1, def.clockCap);
-    for (auto& k : f.entryClocks) k = std::min<std::int64_t>(k + 1, std::max<std::int64_t>(def.clockCap, 1));
+    if (def.enabledSlots > 0) countAvailableDeadlineTransitions(c, instance);
+    for (auto& x : f.clocks) x = std::min<std::int64_t>(x + 1, def.clockCap);
+    for (auto& x : f.entryClocks) x = std::min<std::int64_t>(x + 1, std::max<std::int64_t>(def.clockCap, 1));
     for (auto& d : f.deadlines)
       if (d > 1) --d;
-  }
-  Frame& f = stack.back();
-  bool resettle = false;
-  if (f.main.pc != kNoPc && f.main.wait > 0 && --f.main.wait == 0) {
-    ++f.main.pc;
-    resettle = true;
-  }
-  for (std::size_t d = 0; d < f.during.size(); ++d) {
-    Thread& t = f.during[d];
-    if (t.pc != kNoPc && t.wait > 0 && --t.wait == 0) {
-      ++t.pc;
-      normalizeDuring(c, instance, static_cast<int>(d));
+    if (f.main.pc != kNoPc && f.main.wait > 0 && --f.main.wait == 0) {
+      ++f.main.pc;
+      resettle = true;
+    }
+    for (std::size_t d = 0; d < f.during.size(); ++d) {
+      Thread& t = stack[k].during[d];
+      if (t.pc != kNoPc && t.wait > 0 && --t.wait == 0) {
+        ++t.pc;
+        normalizeDuring(c, instance, static_cast<int>(d));
+      }
     }
   }
-  if (resettle) settle(c, instance);
+  // Settled only once every frame has seen the tock: a main thread that goes on (and maybe
+  // returns from a call, letting its caller go on) must not meet this tock a second time.
+  // Settling a settled frame changes nothing; from the last frame back, a return changes no
+  // frame before the one being settled but its caller, settled in turn.
+  if (resettle)
+    for (std::size_t k = stack.size(); k-- > 0;) {
+      if (k >= stack.size()) continue;
+      focus_ = static_cast<int>(k);
+      settle(c, instance);
+    }
+  focus_ = 0;
 }
 
 bool MachineStepper::isEntered(const Config& c, int instance, const Decl* node) const {

@@ -1,4 +1,4 @@
-// The step rules of one machine instance (semantics.md §4–§6): which moves its frame stack can
+// The step rules of one machine instance (semantics.md §4–§6): which moves its frame tree can
 // make on its own (internal steps, offers of its events, calls of undefined operations,
 // `terminate`), whether it lets time pass, and what a `tock` does to it. Composition with
 // other instances, hiding and maximal progress are the system's job (system.cpp).
@@ -36,6 +36,7 @@ struct LocalMove {
   enum class Deferred : std::uint8_t { No, Trigger, Main, During };
   Deferred deferred = Deferred::No;
   int site = kNone;  // Trigger: the transition; During: the depth of the during thread
+  int frame = 0;     // the frame (index in the instance's frame tree) that moves
 };
 
 struct StepperSetup {
@@ -68,9 +69,9 @@ class MachineStepper {
  public:
   explicit MachineStepper(StepperSetup setup);
 
-  // A fresh frame stack for a machine (or operation with argument values), settled.
-  // `caller`: for an operation, the during thread (depth) of the frame below that called it,
-  // or -1 when its main thread did.
+  // A fresh frame for a machine (or operation with argument values), settled: the root of the
+  // instance's tree when it has none, else a child of the frame in focus (the calling one),
+  // called by its thread `caller` (a during thread's depth, or -1 for the main thread).
   void start(Config& c, int instance, int def, std::vector<Value> params, int caller = -1);
 
   // A non-owning callable: one indirect call per move, no allocation (std::function may).
@@ -121,7 +122,14 @@ class MachineStepper {
   class Env;
   friend class Env;
   const MachineDef& defOf(const Frame& f) const { return *(*setup_.defs)[f.def]; }
-  Frame& top(Config& c, int instance) { return c.instances[instance].back(); }
+  // The frame the step rules work on: every rule below acts on frame `focus_` of the instance
+  // (set by moves(), tock(), canTock() and completeInput() per frame; a call moves it to the
+  // new frame, a return to the caller; a Scratch puts it back when it goes out of scope).
+  Frame& top(Config& c, int instance) { return c.instances[instance][focus_]; }
+  const Frame& top(const Config& c, int instance) const { return c.instances[instance][focus_]; }
+  void frameMoves(const Config& c, int instance, const Sink& sink);
+  bool frameCanTock(const Config& c, int instance);
+  void countAvailableDeadlineTransitions(Config& c, int instance);
 
   bool settle(Config& c, int instance);
   void blockEnd(Config& c, int instance);
@@ -135,6 +143,12 @@ class MachineStepper {
   void offerTransition(const Config& c, int instance, int transition, const Sink& sink);
   void duringMoves(const Config& c, int instance, int depth, const Sink& sink);
   void mainMoves(const Config& c, int instance, const Sink& sink);
+  // Is the main thread of the frame in focus the only thread of the instance that can run
+  // (no during thread running, no call from one)? Then its internal statements run at once
+  // when it is settled: no other thread can see the difference.
+  bool mainRunsAlone(const Config& c, int instance) const;
+  // One internal statement of the main thread (beside other threads) as a τ.
+  void mainSilentMove(const Config& c, int instance, const Sink& sink);
   bool normalizeDuring(Config& c, int instance, int depth);
   int copyOf(int instance, int slot) const {
     if (static_cast<std::size_t>(instance) >= setup_.copyIndex.size()) return -1;
@@ -184,6 +198,7 @@ class MachineStepper {
   ResolvedName nameCache_[kNameCacheSize];
   const ResolvedName& resolve(const ast::QualifiedName& name);
   const Config* base_ = nullptr;
+  int focus_ = 0;
   std::uint64_t baseGeneration_ = 0;
   std::size_t scratchDepth_ = 0;
   void fail(const std::string& message, SourceRange range);
