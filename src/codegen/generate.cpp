@@ -11,6 +11,7 @@
 #include "codegen/module_plan.h"
 #include "codegen/runtime_files.h"
 #include "semantics/instantiation.h"
+#include "semantics/serialised_calls.h"
 #include "semantics/system_build.h"
 
 namespace rc::codegen {
@@ -134,6 +135,7 @@ bool generateModule(const sema::Model& model, const ast::Decl& module, const Gen
   auto structure = buildStructure(model, module, *finiteInst, true, diags, false,
                                   /*replay=*/options.types != TypeMode::Exact);
   if (!structure) return false;
+  warnSerialisedDuringCalls(*structure, diags);
 
   // Exact code computes in the finite types, so its constants are the finite instantiation's.
   const bool exact = options.types == TypeMode::Exact;

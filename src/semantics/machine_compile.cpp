@@ -62,7 +62,6 @@ class Compiler {
       error(element_.name.range, "'" + element_.name.text + "' has no initial junction");
     }
     collectTransitionsAndActions(element_);
-    warnAboutOperationsInDuringActions();
     // RoboTool declares a call channel for every required operation nobody defines, called or
     // not; csp blocks may name it (DuringAndDeadline renames `…::op1Call`).
     for (const ast::Decl* sig : requiredOps_) {
@@ -84,31 +83,6 @@ class Compiler {
   void error(SourceRange r, std::string msg) {
     ctx_.diags.error("SEM1", r, std::move(msg));
     ok_ = false;
-  }
-
-  // An operation defined by a machine and called from a during action runs on the machine's
-  // one frame stack: the inner states of the composite (or the enclosing states' during
-  // actions) cannot move while it runs, and an inner transition abandons it. RoboTool runs them
-  // side by side, so the checker may miss behaviours there (docs/semantics-notes.md; corpus
-  // tests Example1, clocks8, DuringAndDeadline).
-  void warnAboutOperationsInDuringActions() {
-    for (const auto& [node, range] : duringActions_) {
-      bool callsOperation = false;
-      for (int pc = def_->nodes[node].during; pc >= 0 && pc < static_cast<int>(def_->code.size()); ++pc) {
-        if (def_->code[pc].op == OpCode::End) break;
-        callsOperation = callsOperation || def_->code[pc].op == OpCode::CallDefined;
-      }
-      if (!callsOperation) continue;
-      bool concurrent = !def_->nodes[node].children.empty();
-      for (int a = def_->nodes[node].parent; a != kNone && !concurrent; a = def_->nodes[a].parent)
-        concurrent = def_->nodes[a].during != kNone;
-      if (!concurrent) continue;
-      ctx_.diags.warning("SEMDURINGOP", range,
-                         "the during action of '" + def_->nodes[node].path +
-                             "' calls an operation defined by a state machine; the checker runs it alone, so "
-                             "what runs beside it in RoboChart (the inner states, enclosing during actions) waits "
-                             "or abandons it, and verdicts may miss behaviours");
-    }
   }
 
   void collectMembers() {
@@ -203,7 +177,6 @@ class Compiler {
             if (sa->actionKind == ActionKind::During) {
               def_->nodes[index].during = start;
               def_->hasDuring = true;
-              duringActions_.push_back({index, sa->range});
             }
             if (sa->actionKind == ActionKind::Exit) def_->nodes[index].exit = start;
           }
@@ -463,7 +436,6 @@ class Compiler {
   CompileContext& ctx_;
   ExpressionEvaluator eval_;
   std::unique_ptr<MachineDef> def_;
-  std::vector<std::pair<int, SourceRange>> duringActions_;  // node, its during action
   bool ok_ = true;
   bool clockCapSet_ = false;
   std::vector<const Decl*> requiredOps_;

@@ -12,6 +12,7 @@
 #include <span>
 
 #include "semantics/machine_step.h"
+#include "semantics/serialised_calls.h"
 #include "semantics/system_build.h"
 
 namespace rc::semantics {
@@ -712,6 +713,8 @@ std::unique_ptr<RoboChartSystem> buildSystem(const sema::Model& model, const ast
   auto structure =
       buildStructure(model, element, instantiation, options.timed, diags, options.visibleStates, options.replay);
   if (!structure) return nullptr;
+  // The replay system is conform's, which checks generated code: say where that code differs.
+  if (options.replay) warnSerialisedDuringCalls(*structure, diags);
   return std::make_unique<System>(element, std::move(structure), instantiation, options);
 }
 

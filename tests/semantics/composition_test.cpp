@@ -269,11 +269,12 @@ module M {
   EXPECT_FALSE(t.count("P::M::out.out.2")) << "the write comes first";
 }
 
-// A defined operation called from the during action of a composite state cannot run beside the
-// inner states on the one frame stack: the build says so (a warning naming the state), rather
-// than let a verdict silently miss behaviours. A simple state's during action is fine.
-TEST(Limits, OperationCalledFromACompositeDuringActionIsWarned) {
-  auto warnings = [](const std::string& stateBody) {
+// A defined operation called from the during action of a composite state runs beside the
+// inner states in the checker (frame_tree_test.cpp), so the checker's build says nothing; the
+// generated code still serialises it, so the replay build (conform's) warns at the call. A
+// simple state's during action is fine in both.
+TEST(Limits, OperationCalledFromACompositeDuringActionIsWarnedOnlyForGeneratedCode) {
+  auto warnings = [](const std::string& stateBody, bool replay) {
     auto b = build(R"(package P
 interface I { op() }
 operation op() { initial i final f transition t { from i to f action wait(1) } }
@@ -289,15 +290,18 @@ controller C {
     transition t0 { from i to A }
   }
 }
-)", "P::C", true);
+)", "P::C", true, {}, replay);
     EXPECT_TRUE(b.system) << b.errors;
     int n = 0;
-    for (const auto& d : b.project->diags.all())
-      if (d.code == "SEMDURINGOP") ++n;
+    for (const auto& d : b.project->diags.all()) {
+      if (d.code == "GENDURINGOP") ++n;
+      EXPECT_NE(d.code, "SEMDURINGOP");
+    }
     return n;
   };
-  EXPECT_EQ(warnings("initial j state B { } transition u { from j to B }"), 1);
-  EXPECT_EQ(warnings(""), 0);
+  EXPECT_EQ(warnings("initial j state B { } transition u { from j to B }", false), 0);
+  EXPECT_EQ(warnings("initial j state B { } transition u { from j to B }", true), 1);
+  EXPECT_EQ(warnings("", true), 0);
 }
 
 }  // namespace
