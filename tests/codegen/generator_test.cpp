@@ -74,6 +74,52 @@ TEST(Generator, WritesTheProjectFiles) {
   EXPECT_NE(platform.find("virtual void emit_b(const robochart::Signal& value) = 0;"), std::string::npos) << platform;
 }
 
+// Generated code runs an operation called from a composite state's during action on the
+// machine's one frame stack, unlike the model (semantics-notes.md): generate says so at the call.
+TEST(Generator, WarnsWhereAnOperationCalledFromADuringActionIsSerialised) {
+  auto model = [](const std::string& inner) {
+    return R"(package P
+interface E { event a event b }
+interface I { op() }
+operation op() { uses E initial i final f transition t { from i to f action a ; a } }
+controller C {
+  uses E
+  opref r = op
+  stm S {
+    uses E
+    requires I
+    initial i
+    state A {
+      during op()
+      )" + inner + R"(
+    }
+    transition t0 { from i to A }
+  }
+  connection C on b to S on b
+  connection S on a to C on a
+}
+module M { robotic platform RP { uses E } cref c = C
+  connection RP on b to c on b ( _async ) connection c on a to RP on a ( _async ) }
+)";
+  };
+  auto count = [](const Generated& g) {
+    int n = 0;
+    for (const auto& d : g.diags.all())
+      if (d.code == "GENDURINGOP") {
+        ++n;
+        EXPECT_TRUE(d.range.valid());
+      }
+    return n;
+  };
+  auto composite = generate(model("initial j state B {} state D {} transition u { from j to B } "
+                                  "transition v { from B to D trigger b }"));
+  EXPECT_TRUE(composite->ok);
+  EXPECT_EQ(count(*composite), 1);
+  auto simple = generate(model(""));
+  EXPECT_TRUE(simple->ok);
+  EXPECT_EQ(count(*simple), 0);
+}
+
 TEST(Generator, EmbedsTheRuntimeHeaders) {
   std::vector<std::string> names;
   for (const auto& [name, text] : codegen::runtimeHeaders()) {
