@@ -49,8 +49,10 @@ controller C {
 }
 )", "P::C", false);
   ASSERT_TRUE(b.system) << b.errors;
-  Set t = traces(*b.system, 3);
+  Set t = traces(*b.system, 4);
   EXPECT_TRUE(t.count("P::C::a.out, P::C::b.in, P::C::a.out")) << "the inner transition leaves the call running";
+  // Neither abandoned nor started again: the one call outputs `a` twice in all.
+  EXPECT_FALSE(t.count("P::C::a.out, P::C::b.in, P::C::a.out, P::C::a.out"));
   EXPECT_TRUE(t.count("P::C::b.in, P::C::a.out, P::C::a.out"));
   EXPECT_TRUE(t.count("P::C::a.out, P::C::a.out, P::C::b.in"));
   EXPECT_TRUE(t.count("P::C::a.out, P::C::c.in"));
