@@ -46,6 +46,7 @@ add_subdirectory(src/semantics)
 add_subdirectory(src/sim)
 add_subdirectory(src/codegen)
 add_subdirectory(src/diagram)
+add_subdirectory(src/verify)
 add_subdirectory(src/cli)
 
 if(RC_BUILD_TESTS)

@@ -11,10 +11,10 @@
 
 #include "check/check_result.h"
 #include "cli/commands.h"
-#include "cli/verify_build.h"
+#include "verify/build.h"
 #include "cli/verify_project.h"
 #include "cli/verify_report.h"
-#include "cli/verify_target.h"
+#include "verify/target.h"
 #include "syntax/diagnostics.h"
 
 namespace rc::cli {

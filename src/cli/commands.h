@@ -6,7 +6,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+namespace rc::verify {}
+
 namespace rc::cli {
+
+// The commands are front ends of the verification pipeline (src/verify/) and use its names
+// (AssertionResult, buildElementSystem, resolveTarget, ...) as their own.
+using namespace rc::verify;
 
 // The action of the subcommand the user chose; returns the process exit status.
 using Action = std::function<int()>;

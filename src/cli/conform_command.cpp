@@ -12,11 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/verify_build.h"
+#include "verify/build.h"
 #include "cli/verify_progress.h"
 #include "cli/verify_project.h"
 #include "cli/verify_report.h"
-#include "cli/verify_target.h"
+#include "verify/target.h"
 #include "semantics/value.h"
 #include "sema/suggest.h"
 #include "semantics/replay.h"

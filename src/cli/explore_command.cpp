@@ -8,11 +8,11 @@
 
 #include "check/explorer.h"
 #include "cli/commands.h"
-#include "cli/verify_build.h"
+#include "verify/build.h"
 #include "cli/verify_dot.h"
 #include "cli/verify_progress.h"
 #include "cli/verify_project.h"
-#include "cli/verify_target.h"
+#include "verify/target.h"
 
 namespace rc::cli {
 

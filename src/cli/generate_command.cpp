@@ -9,7 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/verify_project.h"
-#include "cli/verify_target.h"
+#include "verify/target.h"
 #include "codegen/codegen.h"
 
 namespace rc::cli {

@@ -10,8 +10,9 @@
 #include <set>
 
 #include "cli/commands.h"
-#include "cli/verify_assertions.h"
-#include "cli/verify_checks.h"
+#include "verify/assertions.h"
+#include "cli/verify_progress.h"
+#include "verify/checks.h"
 #include "cli/verify_project.h"
 #include "cli/verify_report.h"
 #include "sema/project.h"

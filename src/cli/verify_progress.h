@@ -8,6 +8,7 @@
 #include <string>
 
 #include "check/check_result.h"
+#include "verify/progress.h"
 
 namespace rc::cli {
 
@@ -16,15 +17,15 @@ namespace rc::cli {
 const std::atomic<bool>& installInterruptFlag();
 bool interrupted();
 
-class ProgressDisplay {
+class ProgressDisplay final : public verify::CheckProgress {
  public:
   ProgressDisplay();  // enabled iff stderr is a terminal
   // What is being checked, e.g. "A1 (timed)"; clears the previous line.
-  void begin(std::string what);
+  void begin(std::string what) override;
   // The callback for CheckOptions::progress.
-  void update(const check::Statistics& stats);
+  void update(const check::Statistics& stats) override;
   // Erases the progress line, if any was drawn.
-  void end();
+  void end() override;
 
  private:
   bool enabled_;

@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "cli/verify_target.h"
+#include "verify/target.h"
 #include "sema/project.h"
 
 namespace rc::cli {

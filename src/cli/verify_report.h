@@ -7,7 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/verify_result.h"
+#include "cli/commands.h"
+#include "verify/result.h"
 
 namespace rc::cli {
 

@@ -1,6 +1,6 @@
-#include "cli/verify_result.h"
+#include "verify/result.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 const char* timingWord(ast::Timing t) {
   switch (t) {
@@ -51,4 +51,4 @@ void combineResults(AssertionResult& result) {
   if (!messages.empty()) result.message = result.message.empty() ? messages : result.message + "; " + messages;
 }
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -1,17 +1,17 @@
-#include "cli/verify_checks.h"
+#include "verify/checks.h"
 
 #include <fmt/format.h>
 
 #include <chrono>
 
 #include "check/checks.h"
-#include "cli/verify_behaviour.h"
-#include "cli/verify_build.h"
-#include "cli/verify_csp_assert.h"
-#include "cli/verify_refinement.h"
-#include "cli/verify_target.h"
+#include "verify/behaviour.h"
+#include "verify/build.h"
+#include "verify/csp_assert.h"
+#include "verify/refinement.h"
+#include "verify/target.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 namespace {
 
@@ -78,7 +78,7 @@ class SemanticsRun {
 
  private:
   void runChecks() {
-    if (interrupted()) return error("interrupted");
+    if (settings_.cancel && settings_.cancel->load()) return error("interrupted");
     BuildRequest request;
     request.element = plan_.subject;
     request.timed = timed_;
@@ -375,4 +375,4 @@ AssertionResult verifyAssertion(const sema::Project& project, const AssertionEnt
   return result;
 }
 
-}  // namespace rc::cli
+}  // namespace rc::verify

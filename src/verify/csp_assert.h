@@ -8,12 +8,12 @@
 
 #include <string>
 
-#include "cli/verify_assertions.h"
-#include "cli/verify_checks.h"
-#include "cli/verify_refinement.h"
-#include "cli/verify_result.h"
+#include "verify/assertions.h"
+#include "verify/checks.h"
+#include "verify/refinement.h"
+#include "verify/result.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 // An assert line read into a query, or why it cannot be (an `error` with file:line:col for
 // bad syntax, `unsupported` for a form this tool does not check).
@@ -30,4 +30,4 @@ CspAssertQuery readCspAssert(const SourceManager& sources, const AssertionEntry&
 AssertionResult verifyCspAssert(const sema::Project& project, const AssertionEntry& entry,
                                 const VerifySettings& settings);
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -1,4 +1,4 @@
-#include "cli/verify_refinement.h"
+#include "verify/refinement.h"
 
 #include <fmt/format.h>
 
@@ -9,16 +9,16 @@
 #include "check/checks.h"
 #include "check/refinement.h"
 #include "check/renamed_system.h"
-#include "cli/verify_behaviour.h"
-#include "cli/verify_build.h"
-#include "cli/verify_model_resolver.h"
-#include "cli/verify_target.h"
+#include "verify/behaviour.h"
+#include "verify/build.h"
+#include "verify/model_resolver.h"
+#include "verify/target.h"
 #include "csp/evaluator.h"
 #include "csp/parser.h"
 #include "csp/process_library.h"
 #include "csp/process_system.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 using ast::AssertionKind;
 
@@ -422,4 +422,4 @@ SemanticsResult verifyWithProcesses(const sema::Project& project, const Assertio
   return verifyProcessQuery(project, entry, query, settings, timed);
 }
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -9,11 +9,11 @@
 
 #include "check/checks.h"
 #include "check/refinement.h"
-#include "cli/verify_assertions.h"
-#include "cli/verify_checks.h"
-#include "cli/verify_result.h"
+#include "verify/assertions.h"
+#include "verify/checks.h"
+#include "verify/result.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 // Does this assertion need the CSP process layer (a refinement form, or a subject that is a
 // process of a csp block)?
@@ -62,4 +62,4 @@ struct ProcessQuery {
 SemanticsResult verifyProcessQuery(const sema::Project& project, const AssertionEntry& entry,
                                    const ProcessQuery& query, const VerifySettings& settings, bool timed);
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -1,14 +1,14 @@
-#include "cli/verify_csp_assert.h"
+#include "verify/csp_assert.h"
 
 #include <fmt/format.h>
 
 #include <optional>
 #include <vector>
 
-#include "cli/verify_build.h"
+#include "verify/build.h"
 #include "csp/lexer.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 namespace {
 
@@ -236,4 +236,4 @@ AssertionResult verifyCspAssert(const sema::Project& project, const AssertionEnt
   return result;
 }
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -1,11 +1,11 @@
-#include "cli/verify_behaviour.h"
+#include "verify/behaviour.h"
 
 #include <fmt/format.h>
 
 #include "check/renamed_system.h"
 #include "csp/process_system.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 namespace {
 
@@ -71,4 +71,4 @@ RenderedBehaviour noBehaviour(const std::string& semantics, const std::string& f
   return out;
 }
 
-}  // namespace rc::cli
+}  // namespace rc::verify

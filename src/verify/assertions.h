@@ -8,7 +8,7 @@
 
 #include "sema/model.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 struct AssertionEntry {
   std::string name;
@@ -26,4 +26,4 @@ struct AssertionEntry {
 // canonical path is one of these.
 std::vector<AssertionEntry> collectAssertions(const sema::Model& model, const std::vector<std::string>& onlyFiles);
 
-}  // namespace rc::cli
+}  // namespace rc::verify

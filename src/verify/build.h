@@ -11,7 +11,7 @@
 #include "semantics/instantiation.h"
 #include "semantics/system.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 struct BuildRequest {
   const ast::Decl* element = nullptr;
@@ -48,4 +48,4 @@ void collectOutOfBoundsWarnings(const SourceManager& sources, const std::vector<
 // `message` with the note a verdict carries for them appended ("warning: <first> (and N more)").
 std::string withOutOfBoundsSummary(const std::string& message, const std::vector<std::string>& warnings);
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -3,10 +3,10 @@
 #pragma once
 
 #include "check/check_result.h"
-#include "cli/verify_result.h"
+#include "verify/result.h"
 #include "semantics/system.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 // `system` is usually a RoboChartSystem (configurations of every machine); any other system
 // (a CSP process, a renamed view) is shown through its describeState().
@@ -16,4 +16,4 @@ RenderedBehaviour renderBehaviour(const check::TransitionSystem& system, const c
 // A failure that no behaviour demonstrates ("no such behaviour exists: …").
 RenderedBehaviour noBehaviour(const std::string& semantics, const std::string& failure);
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/verify_build.h"
+#include "verify/build.h"
 #include "csp/process_resolver.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 class ModelResolver final : public csp::ModelResolver {
  public:
@@ -58,4 +58,4 @@ class ModelResolver final : public csp::ModelResolver {
 // `test1::S::a.in.0` → `test1::S::a`; the fields after it, `in` and `0`.
 std::string channelOfEvent(std::string_view event, std::vector<std::string>* fields = nullptr);
 
-}  // namespace rc::cli
+}  // namespace rc::verify

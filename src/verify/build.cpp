@@ -1,10 +1,10 @@
-#include "cli/verify_build.h"
+#include "verify/build.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 
-namespace rc::cli {
+namespace rc::verify {
 
 std::string diagnosticLine(const SourceManager& sources, const Diagnostic& d) {
   if (!d.range.valid() || d.range.file >= sources.fileCount()) return d.message;
@@ -83,4 +83,4 @@ BuiltSystem buildElementSystem(const sema::Project& project, const BuildRequest&
   return built;
 }
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -10,7 +10,7 @@
 
 #include "semantics/system.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 enum class AssertionVerdict { Holds, Fails, Unsupported, Error };
 const char* verdictWord(AssertionVerdict v);
@@ -58,4 +58,4 @@ struct AssertionResult {
 // hold; a definite failure wins over an error.
 void combineResults(AssertionResult& result);
 
-}  // namespace rc::cli
+}  // namespace rc::verify

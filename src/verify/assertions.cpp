@@ -1,11 +1,11 @@
-#include "cli/verify_assertions.h"
+#include "verify/assertions.h"
 
 #include <filesystem>
 #include <set>
 
 #include "csp/parser.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 namespace {
 
@@ -72,4 +72,4 @@ std::vector<AssertionEntry> collectAssertions(const sema::Model& model, const st
   return entries;
 }
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -1,11 +1,11 @@
-#include "cli/verify_target.h"
+#include "verify/target.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <vector>
 
-namespace rc::cli {
+namespace rc::verify {
 
 bool isBehaviouralElement(const ast::Decl& decl) {
   switch (decl.kind) {
@@ -60,4 +60,4 @@ const ast::Decl* resolveTarget(const sema::Model& model, const std::string& name
   return nullptr;
 }
 
-}  // namespace rc::cli
+}  // namespace rc::verify

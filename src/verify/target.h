@@ -7,7 +7,7 @@
 
 #include "sema/model.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 // The state machine, operation, controller, module or reference (in a controller or module)
 // named `name`; null with a message in `error` that lists the candidates when the name is
@@ -17,4 +17,4 @@ const ast::Decl* resolveTarget(const sema::Model& model, const std::string& name
 // Is `decl` something buildSystem can compile (the kinds above)?
 bool isBehaviouralElement(const ast::Decl& decl);
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -1,16 +1,16 @@
-#include "cli/verify_model_resolver.h"
+#include "verify/model_resolver.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
 
-#include "cli/verify_target.h"
+#include "verify/target.h"
 #include "semantics/members.h"
 #include "semantics/system_build.h"
 #include "semantics/value.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 std::string channelOfEvent(std::string_view event, std::vector<std::string>* fields) {
   std::size_t scope = event.rfind("::");
@@ -295,4 +295,4 @@ bool ModelResolver::eventSet(std::string_view name, std::vector<std::string>& ev
   return true;
 }
 
-}  // namespace rc::cli
+}  // namespace rc::verify

@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "check/check_result.h"
-#include "cli/verify_assertions.h"
-#include "cli/verify_progress.h"
-#include "cli/verify_result.h"
+#include "verify/assertions.h"
+#include "verify/progress.h"
+#include "verify/result.h"
 #include "sema/driver.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 struct VerifySettings {
   std::vector<std::pair<std::string, std::string>> sets;
@@ -20,7 +20,7 @@ struct VerifySettings {
   std::uint64_t maxStates = 0;
   std::size_t maxMemoryBytes = 0;
   const std::atomic<bool>* cancel = nullptr;
-  ProgressDisplay* progress = nullptr;
+  CheckProgress* progress = nullptr;
   // Instantiation / build warnings, each reported once by the caller.
   std::vector<std::string>* warnings = nullptr;
 };
@@ -31,4 +31,4 @@ AssertionResult verifyAssertion(const sema::Project& project, const AssertionEnt
 // The result of an assertion that was not run because the user interrupted an earlier one.
 AssertionResult skippedAssertion(const AssertionEntry& entry);
 
-}  // namespace rc::cli
+}  // namespace rc::verify
