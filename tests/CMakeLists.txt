@@ -32,6 +32,7 @@ rc_test_binary(semantics_values LABEL quick DEPS rc_semantics)
 rc_test_binary(codegen LABEL codegen DEPS rc_codegen rc_sema)
 rc_test_binary(sim LABEL quick DEPS rc_sim)
 rc_test_binary(diagram LABEL quick DEPS rc_diagram rc_sema)
+rc_test_binary(verify LABEL quick DEPS rc_verify rc_sema)
 
 # The generated-code corpus test builds all modules in one folder of the build tree (kept, so a
 # rerun recompiles nothing). Its long suite is a ctest of its own with the label `long`, left out
