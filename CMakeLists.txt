@@ -38,6 +38,7 @@ function(rc_library name)
   target_link_libraries(rc_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
+add_subdirectory(src/common)
 add_subdirectory(src/syntax)
 add_subdirectory(src/sema)
 add_subdirectory(src/csp)

@@ -4,7 +4,8 @@ target_include_directories(robochart PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(robochart PRIVATE rc_verify rc_diagram rc_codegen rc_semantics rc_check rc_csp rc_sema rc_syntax nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt)
 
 # The simulator's sources travel inside the binary (`simulate` compiles them into the program).
-file(GLOB rc_sim_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.h ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
+file(GLOB rc_sim_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.h ${PROJECT_SOURCE_DIR}/src/sim/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/common/*.h)
 set(rc_sim_embedded ${CMAKE_CURRENT_BINARY_DIR}/simulator_sources.cpp)
 add_custom_command(
   OUTPUT ${rc_sim_embedded}

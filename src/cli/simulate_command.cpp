@@ -320,7 +320,7 @@ int runSimulate(const SimulateOptions& opt) {
   for (auto& f : generated.files)
     if (f.path == "CMakeLists.txt") f.text += simulatorCMake(generated.programName);
   for (const auto& [name, text] : simulatorSources())
-    generated.files.push_back({"simulator/sim/" + std::string(name), std::string(text), false});
+    generated.files.push_back({"simulator/" + std::string(name), std::string(text), false});
 
   // The program, built in a cache folder named by the hash of everything it is made of (the
   // generated files, the simulator, the platform code): an unchanged project is not rebuilt,

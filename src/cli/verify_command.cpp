@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "verify/assertions.h"
+#include "cli/verify_junit.h"
 #include "cli/verify_progress.h"
 #include "verify/checks.h"
 #include "cli/verify_project.h"
@@ -47,10 +48,11 @@ int usage(const std::string& message, bool json) {
 
 // One project. `label` is empty when the command line is one project; otherwise a header
 // names the project, `--only` skips names the project does not have, and with `json` the
-// report (or the model's diagnostics) goes to `jsonOut` instead of stdout.
+// report (or the model's diagnostics) goes to `jsonOut` instead of stdout; with `junit` the
+// results are appended there for the one JUnit document of the command.
 int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
               const std::vector<std::string>& assertionFiles, const std::string& label,
-              nlohmann::ordered_json* jsonOut) {
+              nlohmann::ordered_json* jsonOut, std::vector<JUnitProject>* junit = nullptr) {
   const auto start = std::chrono::steady_clock::now();
   const bool json = opt.format == "json";
   std::string error;
@@ -63,7 +65,7 @@ int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
       return usage(fmt::format("--max-memory expects a size such as 2G, 500M or 64K, got '{}'", opt.maxMemory), json);
     maxMemory = *parsed;
   }
-  if (!label.empty() && !json) {
+  if (!label.empty() && !json && !junit) {
     std::cout << "project " << label << ":\n";
     std::cout.flush();
   }
@@ -132,7 +134,9 @@ int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
   }
   progress.end();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (jsonOut) {
+  if (junit) {
+    junit->push_back(JUnitProject{label, results});
+  } else if (jsonOut) {
     (*jsonOut)["project"] = label;
     const nlohmann::ordered_json report = renderJsonReport(results, seconds);
     for (auto it = report.begin(); it != report.end(); ++it) (*jsonOut)[it.key()] = it.value();
@@ -152,9 +156,21 @@ int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
 // whose folder holds it (every project when none does).
 int runVerify(const VerifyOptions& opt) {
   installInterruptFlag();  // before the project is read: a Ctrl-C then still gives the report
+  const auto start = std::chrono::steady_clock::now();
   std::vector<sema::ProjectPaths> projects = sema::splitProjects(opt.paths);
-  if (projects.size() == 1) return verifyOne(opt, opt.paths, opt.assertionFiles, "", nullptr);
   const bool json = opt.format == "json";
+  std::vector<JUnitProject> junitProjects;
+  std::vector<JUnitProject>* junit = opt.format == "junit" ? &junitProjects : nullptr;
+  // JUnit is one document for the whole command, written when every project is done.
+  auto printJUnit = [&](int status) {
+    if (junit && (status != kExitUsage || !junitProjects.empty())) {
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::cout << renderJUnitReport(junitProjects, seconds);
+      std::cout.flush();
+    }
+    return status;
+  };
+  if (projects.size() == 1) return printJUnit(verifyOne(opt, opt.paths, opt.assertionFiles, "", nullptr, junit));
   auto holds = [](const std::string& folder, const std::string& file) {
     std::error_code ec1, ec2;
     auto dir = std::filesystem::weakly_canonical(folder, ec1);
@@ -178,12 +194,12 @@ int runVerify(const VerifyOptions& opt) {
     }
     if (!opt.assertionFiles.empty() && mine.empty()) continue;
     nlohmann::ordered_json one;
-    int status = verifyOne(opt, p.paths, mine, p.label, json ? &one : nullptr);
+    int status = verifyOne(opt, p.paths, mine, p.label, json ? &one : nullptr, junit);
     worst = std::max(worst, status);
     if (json) all["projects"].push_back(std::move(one));
   }
   if (json) std::cout << all.dump(2) << "\n";
-  return worst;
+  return printJUnit(worst);
 }
 
 }  // namespace
@@ -193,7 +209,7 @@ void addVerifyCommand(CLI::App& app, Action& run) {
   CLI::App* cmd = app.add_subcommand("verify", "Check the assertions of a project (deadlock, termination, reachability, …)");
   cmd->add_option("paths", opt->paths, "model files and folders")->required();
   cmd->add_option("--assertions", opt->assertionFiles, "check only these .assertions files (added to the project)");
-  cmd->add_option("--format", opt->format, "output format")->check(CLI::IsMember({"text", "json"}));
+  cmd->add_option("--format", opt->format, "output format")->check(CLI::IsMember({"text", "json", "junit"}));
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a type bound (core_nat={0..3}) or a constant (Stm::c=2)");
   cmd->add_option("--max-states", opt->maxStates, "stop a check after this many states (verdict error)");
   cmd->add_option("--max-memory", opt->maxMemory, "stop a check when its visited set exceeds SIZE (2G, 500M)");

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/xml_escape.h"
 #include "sema/model.h"
 #include "syntax/ast.h"
 
@@ -130,7 +131,7 @@ inline constexpr size_t kMaxLabelChars = 40;  // longer labels are elided with â
 double textWidth(std::string_view text, double fontSize = kFontSize);
 // `text` cut to at most `maxChars` characters (UTF-8 aware), ending with â€¦ when cut.
 std::string elide(std::string_view text, size_t maxChars = kMaxLabelChars);
-// `text` with & < > " ' escaped for XML.
-std::string xmlEscape(std::string_view text);
+// `text` with & < > " ' escaped for XML (common/xml_escape.h).
+using ::rc::xmlEscape;
 
 }  // namespace rc::diagram

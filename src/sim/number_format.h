@@ -4,11 +4,13 @@
 
 #include <string>
 
+#include "common/xml_escape.h"
+
 namespace rc::sim {
 
 std::string fixed(double value, int decimals);
 
 // Escapes text for SVG/XML content and attribute values.
-std::string xmlEscape(const std::string& text);
+using ::rc::xmlEscape;
 
 }  // namespace rc::sim

@@ -1,6 +1,7 @@
 // A tiny XML well-formedness checker for the diagram tests: balanced and properly nested tags,
 // quoted attributes (no duplicates), known entity references only, one root element, no stray
-// `<` or `&`. It also collects every element's attributes, so tests can look up ids.
+// `<` or `&`. It also collects every element's attributes and parent, so tests can look up ids
+// and check a document's structure (the JUnit test of tests/cli).
 #pragma once
 
 #include <cctype>
@@ -12,7 +13,8 @@ namespace rc::testing {
 
 struct XmlElement {
   std::string name;
-  std::map<std::string, std::string> attrs;
+  std::map<std::string, std::string> attrs;  // as written (entities not decoded)
+  std::string parent;                         // the enclosing element's name; "" for the root
 };
 
 struct XmlCheck {
@@ -84,6 +86,7 @@ inline XmlCheck checkXml(const std::string& s) {
     }
     XmlElement el;
     el.name = name;
+    el.parent = open.empty() ? "" : open.back();
     bool selfClosing = false;
     for (;;) {
       while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
