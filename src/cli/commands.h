@@ -26,6 +26,7 @@ void addGenerateCommand(CLI::App& app, Action& run);
 void addConformCommand(CLI::App& app, Action& run);
 void addSimulateCommand(CLI::App& app, Action& run);
 void addDiagramCommand(CLI::App& app, Action& run);
+void addReportCommand(CLI::App& app, Action& run);
 
 // What `--format json` prints when a command cannot do its job at all (a usage or I/O problem):
 // the shape of `check`'s report, empty, with the reason in "error" (docs/check.md).

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   rc::cli::addConformCommand(app, run);
   rc::cli::addSimulateCommand(app, run);
   rc::cli::addDiagramCommand(app, run);
+  rc::cli::addReportCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

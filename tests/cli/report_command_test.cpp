@@ -1,0 +1,115 @@
+// `robochart report`: one self-contained page with the diagrams, diagnostics, the verification
+// table and each counter-example highlighted on its machine's diagram.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <string>
+
+#include "cli/cli_test_support.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using namespace rc::testing;
+
+const char* kModel = R"(package p
+interface I { event e }
+stm Loop { uses I initial i0 state A { } transition t0 { from i0 to A } transition t1 { from A to A trigger e } }
+stm Ends { uses I initial i0 state A { } final F transition t0 { from i0 to A } transition t1 { from A to F trigger e } }
+)";
+
+const char* kAssertions = R"(import p::*
+assertion L1: p::Loop is deadlock-free.
+untimed assertion E2: p::Ends is deadlock-free.
+)";
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+size_t count(const std::string& s, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+  return n;
+}
+
+// Nothing the page needs is fetched: no scripts, styles, images or fonts from anywhere.
+void expectSelfContained(const std::string& html) {
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find("src="), std::string::npos);
+  EXPECT_EQ(html.find("@import"), std::string::npos);
+  EXPECT_EQ(html.find("url("), std::string::npos);
+  // The only URLs are XML namespace names (never fetched).
+  std::regex url(R"((https?:)?//[A-Za-z0-9.-]+)");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), url); it != std::sregex_iterator(); ++it)
+    EXPECT_EQ(it->str(), "http://www.w3.org") << "a URL in the page: " << it->str();
+}
+
+TEST(ReportCommand, PageWithDiagramsVerdictsAndAHighlightedCounterExample) {
+  TempProject p(Files{{"m.rct", kModel}, {"m.assertions", kAssertions}});
+  const fs::path out = p.dir / "report";
+  auto r = runRobochart("report " + p.path() + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const fs::path index = out / "index.html";
+  EXPECT_NE(r.output.find(index.string()), std::string::npos) << r.output;
+  const std::string html = readFile(index);
+  ASSERT_FALSE(html.empty());
+  expectSelfContained(html);
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  // Two machines drawn, plus Ends once more beside its counter-example.
+  EXPECT_EQ(count(html, "<svg"), 3u);
+  EXPECT_NE(html.find("id=\"stm:p::Loop\""), std::string::npos);
+  // The verification table: L1 in both semantics holds, E2 fails.
+  EXPECT_NE(html.find("<td class=\"verdict-holds\">holds</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"verdict-fails\">fails</td>"), std::string::npos);
+  EXPECT_EQ(count(html, "<tr><td>"), 3u) << "one row per assertion and semantics";
+  // E2's counter-example ends in F: drawn as visited and failing, the transitions to it taken.
+  EXPECT_NE(html.find("<g id=\"state:p::Ends::A\" class=\"state visited\">"), std::string::npos);
+  EXPECT_NE(html.find("class=\"final visited failing\""), std::string::npos) << html;
+  EXPECT_NE(html.find("<g id=\"transition:p::Ends::t1\" class=\"transition visited\">"), std::string::npos);
+  EXPECT_NE(html.find("<tr class=\"step failing\""), std::string::npos);
+  // The Loop diagram of the elements section is not highlighted.
+  EXPECT_NE(html.find("<g id=\"state:p::Loop::A\" class=\"state\">"), std::string::npos);
+}
+
+TEST(ReportCommand, ModelErrorsAreShownAndExitOne) {
+  TempProject p(Files{{"m.rct", "stm S {\n  initial i0\n  state A { }\n  transition t0 { from i0 to Nowhere }\n}\n"}});
+  const fs::path out = p.dir / "report";
+  auto r = runRobochart("report " + p.path() + " -o " + out.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  const std::string html = readFile(out / "index.html");
+  EXPECT_NE(html.find("Nowhere"), std::string::npos);
+  EXPECT_NE(html.find("Not verified: the model has errors."), std::string::npos);
+}
+
+TEST(ReportCommand, UsageErrors) {
+  EXPECT_EQ(runRobochart("report /no/such/folder -o /tmp/x").status, 2);
+  EXPECT_NE(runRobochart("report").status, 0);
+}
+
+// The case study: the earlier design's R4 counter-example is drawn on Movement, ending in
+// Avoiding::Watch (where the paper's counter-example ends), and each module's code summarised.
+TEST(ReportCommand, CaseStudyHighlightsR4OfTheEarlierDesign) {
+  const std::string v1 = std::string(RC_SOURCE_DIR) + "/examples/exploration-robot-v1";
+  TempProject p(Files{{"unused.rct", "package unused\n"}});
+  const fs::path out = p.dir / "report";
+  auto r = runRobochart("report " + v1 + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string html = readFile(out / "index.html");
+  expectSelfContained(html);
+  const size_t r4 = html.find("id=\"p0-R4ReadOdometer-timed\"");
+  ASSERT_NE(r4, std::string::npos);
+  const std::string section = html.substr(r4, html.find("<h4", r4 + 1) - r4);
+  EXPECT_NE(section.find("<g id=\"state:ExplorationRobotV1::Movement::Searching::Avoiding::Watch\" class=\"state visited failing\">"),
+            std::string::npos);
+  EXPECT_NE(section.find("<g id=\"transition:ExplorationRobotV1::Movement::Searching::s1\" class=\"transition visited\">"),
+            std::string::npos);
+  EXPECT_NE(html.find("module <b>ExplorationRobotV1::VCModule</b>"), std::string::npos);
+}
+
+}  // namespace
