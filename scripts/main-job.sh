@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job of `make run`: the case study checked and verified, drawn, then its controller
-# generated and simulated (the pictures it wrote are named at the end).
+# generated and simulated, then all of it in one HTML report (its path is the last line).
 set -uo pipefail
 bin=${1:-build/src/cli/robochart}
 cd "$(dirname "$0")/.."
@@ -38,4 +38,11 @@ echo
 echo "== robochart simulate examples/exploration-robot --scenario examples/exploration-robot/scenarios/default.json -o build/simulation"
 "$bin" simulate examples/exploration-robot --scenario examples/exploration-robot/scenarios/default.json \
   -o build/simulation --no-warnings || status=1
+# One page with all of it: both designs' diagrams, verdicts and counter-examples, and the code.
+# Its path is the last line, to open in a browser.
+echo
+echo "== robochart report examples/exploration-robot examples/exploration-robot-v1 -o build/report"
+report=$("$bin" report examples/exploration-robot examples/exploration-robot-v1 -o build/report 2>/dev/null) || status=1
+echo "the case study's report (diagrams, verdicts, counter-examples, code; opens offline):"
+echo "${report:-build/report/index.html (not written)}"
 exit $status

@@ -41,7 +41,8 @@ pre { background: white; border: 1px solid #ccc; padding: 8px; overflow-x: auto;
 tr.step { cursor: pointer; }
 tr.step:hover { background: #eef4fb; }
 tr.step.current { background: #fff3c4; }
-tr.step.failing td { border-left: 4px solid #b3261e; }
+tr.step.failing td:first-child { border-left: 4px solid #b3261e; }
+tr.step.failing { background: #fdecea; }
 tr.loop td { font-style: italic; background: #f4f4f4; }
 .failure { color: #b3261e; }
 g.visited > rect, g.visited > ellipse, g.visited > circle { stroke: #e07b00 !important; stroke-width: 3px !important; }
@@ -99,6 +100,15 @@ std::string diagnosticsHtml(const ReportProject& p) {
   return out + "</pre>\n";
 }
 
+// A verdict's notes without the value warning they may end with (withOutOfBoundsSummary): it is
+// long and usually the same for every assertion, so the table says so and lists them once below.
+std::string shortNotes(const std::string& message) {
+  auto at = message.find("warning: ");
+  if (at == std::string::npos || (at != 0 && message.compare(at - 2, 2, "; ") != 0)) return esc(message);
+  std::string kept = message.substr(0, at == 0 ? 0 : at - 2);
+  return esc(kept) + (kept.empty() ? "" : "; ") + "<span class=\"muted\">values saturated (see the warnings)</span>";
+}
+
 std::string verificationTable(const ReportProject& p, std::size_t index) {
   std::string out = "<h3>Verification</h3>\n";
   if (!p.verified) return out + "<p class=\"muted\">Not verified: the model has errors.</p>\n";
@@ -111,7 +121,7 @@ std::string verificationTable(const ReportProject& p, std::size_t index) {
       std::string name = esc(r.name);
       if (linked) name = fmt::format("<a href=\"#{}\">{}</a>", anchor(index, r.name + "-" + semantics), name);
       out += fmt::format("<tr><td>{}</td><td>{}:{}</td><td>{}</td>{}<td class=\"num\">{}</td><td class=\"num\">{:.2f}</td><td>{}</td></tr>\n",
-                         name, esc(r.file), r.line, esc(semantics), verdictCell(v), states, seconds, esc(message));
+                         name, esc(r.file), r.line, esc(semantics), verdictCell(v), states, seconds, shortNotes(message));
     };
     if (r.results.empty()) row(r.semantics, r.verdict, r.states, r.seconds, r.message, false);
     for (const auto& s : r.results) row(s.semantics, s.verdict, s.states, s.seconds, s.message, s.counterexample.has_value());
@@ -221,9 +231,9 @@ std::string codeHtml(const ReportProject& p) {
     for (const auto& f : c.files) lines += f.second;
     out += fmt::format("<p>module <b>{}</b>: program <code>{}</code>, {} files, {} lines.</p>\n", esc(c.module),
                        esc(c.programName), c.files.size(), lines);
-    out += "<table class=\"code\">\n<tr><th>file</th><th>lines</th></tr>\n";
+    out += "<details><summary>the files</summary>\n<table class=\"code\">\n<tr><th>file</th><th>lines</th></tr>\n";
     for (const auto& [path, n] : c.files) out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td></tr>\n", esc(path), n);
-    out += "</table>\n";
+    out += "</table>\n</details>\n";
   }
   return out;
 }
