@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libbox2d-dev libboost-dev
   libgraphviz-dev
+  chromium  # tests only: the report's browser test loads the page headless
 )
 optional=(clang libclang-rt-14-dev python3)
 

@@ -69,6 +69,8 @@ document.querySelectorAll('.counterexample').forEach(function (ce) {
     });
   });
 });
+// Tells a headless browser (tests/cli/report_browser_test.cpp) that the script ran to its end.
+document.documentElement.setAttribute('data-report-script', 'done');
 )js";
 
 const char* verdictClass(verify::AssertionVerdict v) {
