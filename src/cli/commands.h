@@ -6,7 +6,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+namespace rc::verify {}
+
 namespace rc::cli {
+
+// The commands are front ends of the verification pipeline (src/verify/) and use its names
+// (AssertionResult, buildElementSystem, resolveTarget, ...) as their own.
+using namespace rc::verify;
 
 // The action of the subcommand the user chose; returns the process exit status.
 using Action = std::function<int()>;
@@ -20,6 +26,7 @@ void addGenerateCommand(CLI::App& app, Action& run);
 void addConformCommand(CLI::App& app, Action& run);
 void addSimulateCommand(CLI::App& app, Action& run);
 void addDiagramCommand(CLI::App& app, Action& run);
+void addReportCommand(CLI::App& app, Action& run);
 
 // What `--format json` prints when a command cannot do its job at all (a usage or I/O problem):
 // the shape of `check`'s report, empty, with the reason in "error" (docs/check.md).

@@ -23,10 +23,10 @@
 #include "cli/commands.h"
 #include "cli/simulate_progress.h"
 #include "cli/simulator_sources.h"
-#include "cli/verify_build.h"
+#include "verify/build.h"
 #include "cli/verify_progress.h"
 #include "cli/verify_project.h"
-#include "cli/verify_target.h"
+#include "verify/target.h"
 #include "codegen/codegen.h"
 #include "semantics/replay.h"
 #include "sim/scenario.h"
@@ -320,7 +320,7 @@ int runSimulate(const SimulateOptions& opt) {
   for (auto& f : generated.files)
     if (f.path == "CMakeLists.txt") f.text += simulatorCMake(generated.programName);
   for (const auto& [name, text] : simulatorSources())
-    generated.files.push_back({"simulator/sim/" + std::string(name), std::string(text), false});
+    generated.files.push_back({"simulator/" + std::string(name), std::string(text), false});
 
   // The program, built in a cache folder named by the hash of everything it is made of (the
   // generated files, the simulator, the platform code): an unchanged project is not rebuilt,

@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "check/check_result.h"
-#include "cli/verify_assertions.h"
-#include "cli/verify_progress.h"
-#include "cli/verify_result.h"
+#include "verify/assertions.h"
+#include "verify/progress.h"
+#include "verify/result.h"
 #include "sema/driver.h"
 
-namespace rc::cli {
+namespace rc::verify {
 
 struct VerifySettings {
   std::vector<std::pair<std::string, std::string>> sets;
@@ -22,7 +22,7 @@ struct VerifySettings {
   // Reductions that keep verdicts (SystemOptions::chaseLocalSteps); off with --no-reduction.
   bool reduce = true;
   const std::atomic<bool>* cancel = nullptr;
-  ProgressDisplay* progress = nullptr;
+  CheckProgress* progress = nullptr;
   // Instantiation / build warnings, each reported once by the caller.
   std::vector<std::string>* warnings = nullptr;
 };
@@ -33,4 +33,4 @@ AssertionResult verifyAssertion(const sema::Project& project, const AssertionEnt
 // The result of an assertion that was not run because the user interrupted an earlier one.
 AssertionResult skippedAssertion(const AssertionEntry& entry);
 
-}  // namespace rc::cli
+}  // namespace rc::verify
