@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <set>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -277,6 +278,27 @@ bool runTrials(TrialContext& t) {
   return conforming == static_cast<int>(rows.size());
 }
 
+// Every scheduled input names an event of the module (`cmd` for `Pkg::Mod::cmd`): an input the
+// platform code would never see is a mistake in the scenario, not something to ignore.
+bool checkScenarioInputs(const std::string& file, const rc::sim::Scenario& scenario,
+                         const semantics::RoboChartSystem& system) {
+  std::set<std::string> events;
+  for (const std::string& channel : system.channelNames()) {
+    const std::size_t colon = channel.rfind("::");
+    events.insert(colon == std::string::npos ? channel : channel.substr(colon + 2));
+  }
+  events.erase("tock");
+  bool ok = true;
+  // The scenario's own order (inputs are sorted by cycle after reading, so say which by name).
+  for (const auto& input : scenario.inputs)
+    if (!events.count(input.event)) {
+      fmt::print(stderr, "{}: input at cycle {}: '{}' is not an event of module {} (its events: {})\n", file,
+                 input.cycle, input.event, system.elementName(), fmt::join(events, ", "));
+      ok = false;
+    }
+  return ok;
+}
+
 int runSimulate(const SimulateOptions& opt) {
   std::string error;
   auto cliSets = parseSetPairs(opt.sets, error);
@@ -297,6 +319,18 @@ int runSimulate(const SimulateOptions& opt) {
   std::vector<std::pair<std::string, std::string>> sets;
   for (const auto& [name, value] : scenario.scenario->constants.items()) sets.emplace_back(name, constantText(value));
   sets.insert(sets.end(), cliSets->begin(), cliSets->end());
+
+  // The module's timed semantics with concrete values: the scenario's inputs must be its events,
+  // and the run's trace is replayed on it.
+  BuildRequest request;
+  request.element = module;
+  request.timed = true;
+  request.sets = sets;
+  request.roots = rootFolders(projectPaths);
+  request.domain = semantics::DomainKind::Concrete;
+  BuiltSystem built = buildElementSystem(*project, request);
+  if (!built.system) return fail(built.error, kExitUsage);
+  if (!checkScenarioInputs(opt.scenario, *scenario.scenario, *built.system)) return kExitUsage;
 
   std::string platform = opt.platform;
   if (platform.empty()) {
@@ -363,14 +397,6 @@ int runSimulate(const SimulateOptions& opt) {
 
   // The trace, replayed on the module's timed semantics with concrete values.
   const std::vector<std::string> events = readEvents(trace);
-  BuildRequest request;
-  request.element = module;
-  request.timed = true;
-  request.sets = sets;
-  request.roots = rootFolders(projectPaths);
-  request.domain = semantics::DomainKind::Concrete;
-  BuiltSystem built = buildElementSystem(*project, request);
-  if (!built.system) return fail(built.error, kExitModelErrors);
   semantics::ReplayResult replay = semantics::replayTrace(*built.system, events);
   const bool conforms = replay.error.empty() && replay.conforms;
   const auto tocks = std::count(events.begin(), events.end(), std::string("tock"));

@@ -97,6 +97,9 @@ bool writeProject(const GeneratedProject& project, const std::string& dirName, c
   // refused before anything is written.
   for (const GeneratedFile& f : project.files) {
     const fs::path relative = fs::path(f.path).lexically_normal();
+    // The user's platform code may live in a folder of its own (--platform): written once,
+    // when absent, and never overwritten.
+    if (relative.is_absolute() && f.writeOnce) continue;
     if (relative.is_absolute() || (!relative.empty() && *relative.begin() == "..")) {
       errors.push_back(f.path + ": a generated file outside the output folder (internal error)");
       continue;
@@ -115,7 +118,8 @@ bool writeProject(const GeneratedProject& project, const std::string& dirName, c
   std::set<fs::path> failedFolders;
   for (const GeneratedFile& f : project.files) {
     const fs::path relative = fs::path(f.path).lexically_normal();
-    const fs::path path = dir / relative;
+    const bool outside = relative.is_absolute();  // a writeOnce file of --platform DIR
+    const fs::path path = outside ? relative : dir / relative;
     fs::create_directories(path.parent_path(), ec);
     if (ec) {
       if (failedFolders.insert(path.parent_path()).second)
@@ -127,7 +131,7 @@ bool writeProject(const GeneratedProject& project, const std::string& dirName, c
       kept.push_back(path.string());
       continue;
     }
-    manifest.insert(relative.generic_string());
+    if (!outside) manifest.insert(relative.generic_string());
     if (exists) {
       std::ifstream in(path, std::ios::binary);
       std::stringstream old;

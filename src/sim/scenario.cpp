@@ -1,6 +1,9 @@
 #include "sim/scenario.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -228,11 +231,15 @@ void readInputs(Validator& check, const json& root, Scenario& scenario) {
     const std::string path = fmt::format("/inputs/{}", i);
     if (!check.expectObject(inputs[i], path, {"cycle", "event", "value"})) continue;
     ScheduledInput input;
-    input.cycle = static_cast<int>(check.integer(inputs[i], "cycle", path, 0, 0, 100000000, true));
+    input.cycle = static_cast<int>(check.integer(inputs[i], "cycle", path, 0, 0, kMaxDurationCycles, true));
     input.event = check.string(inputs[i], "event", path, "", true);
     if (inputs[i].contains("event") && inputs[i].at("event").is_string() && input.event.empty())
       check.error(path + "/event", "event name must not be empty");
-    if (inputs[i].contains("value")) input.value = inputs[i].at("value");
+    if (inputs[i].contains("value")) {
+      input.value = inputs[i].at("value");
+      if (!input.value.is_primitive() || input.value.is_null())
+        check.error(path + "/value", "expected a number, a boolean or a string (the value the event carries)");
+    }
     if (input.cycle >= scenario.durationCycles)
       check.error(path + "/cycle", fmt::format("cycle {} is not before the end of the run (duration {})",
                                                input.cycle, scenario.durationCycles));
@@ -256,6 +263,32 @@ void readNoise(Validator& check, const json& root, Scenario& scenario) {
   scenario.noise.light = check.number(noise, "light", "/noise", 0.02, 0.0, 1.0);
 }
 
+// The offset of the first number token in `text` that overflows a double, or npos.
+std::size_t firstOverflowingNumber(const std::string& text) {
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\') ++i;
+      else if (c == '"') inString = false;
+      continue;
+    }
+    if (c == '"') {
+      inString = true;
+      continue;
+    }
+    if (c == '-' || (c >= '0' && c <= '9')) {
+      std::size_t end = i;
+      while (end < text.size() && std::strchr("+-.eE0123456789", text[end])) ++end;
+      errno = 0;
+      const double v = std::strtod(text.substr(i, end - i).c_str(), nullptr);
+      if (errno == ERANGE && std::isinf(v)) return i;
+      i = end - 1;
+    }
+  }
+  return std::string::npos;
+}
+
 // nlohmann reports a byte offset; users want line and column.
 void lineAndColumn(const std::string& text, std::size_t offset, int& line, int& column) {
   line = 1;
@@ -277,6 +310,15 @@ ScenarioLoad parseScenario(const std::string& text, const std::string& fileName)
   json root;
   try {
     root = json::parse(text);
+  } catch (const json::out_of_range& failure) {
+    // A number too large for a double (`1e999`): nlohmann says which kind but not where.
+    ScenarioError error;
+    error.file = fileName;
+    const std::size_t at = firstOverflowingNumber(text);
+    lineAndColumn(text, at == std::string::npos ? 0 : at, error.line, error.column);
+    error.message = "a number is too large (outside the range of a double); write a finite value";
+    result.errors.push_back(error);
+    return result;
   } catch (const json::parse_error& failure) {
     ScenarioError error;
     error.file = fileName;
@@ -300,7 +342,8 @@ ScenarioLoad parseScenario(const std::string& text, const std::string& fileName)
   scenario.seed = static_cast<std::uint64_t>(check.integer(root, "seed", "", 1, 0, INT64_MAX));
   scenario.cycleSeconds = check.number(root, "cycle_seconds", "", 0.1, 0.001, 10.0);
   scenario.substeps = static_cast<int>(check.integer(root, "substeps", "", 10, 1, 1000));
-  scenario.durationCycles = static_cast<int>(check.integer(root, "duration", "", 600, 1, 100000000));
+  // Every cycle is recorded (run.csv, the pictures): about 250 bytes each in memory.
+  scenario.durationCycles = static_cast<int>(check.integer(root, "duration", "", 600, 1, kMaxDurationCycles));
   if (root.contains("constants")) {
     if (root.at("constants").is_object())
       scenario.constants = root.at("constants");

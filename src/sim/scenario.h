@@ -28,6 +28,10 @@ struct NoiseSettings {
   double light = 0.02;      // uniform noise amplitude added to light readings
 };
 
+// The longest run a scenario may ask for: each cycle is recorded (about 250 bytes in memory,
+// a row of run.csv, points of the pictures), so 10^6 cycles is a few hundred megabytes.
+inline constexpr int kMaxDurationCycles = 1000000;
+
 struct Scenario {
   std::string name = "scenario";
   Arena arena;

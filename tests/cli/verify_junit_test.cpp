@@ -67,7 +67,8 @@ TEST(VerifyJUnit, StructureOfHoldingFailingAndErrorAssertions) {
   // The counter-example's trace, escaped: `<` of the trace as &lt;.
   EXPECT_NE(failures[0]->attrs.at("message").find("trace: &lt;p::Ends::e.in"), std::string::npos)
       << failures[0]->attrs.at("message");
-  EXPECT_NE(r.output.find("2. p::Ends::e.in"), std::string::npos) << "the steps are the failure's text:\n" << r.output;
+  // The initial transition is chased (verify.md, "Reductions"): e.in is the first step.
+  EXPECT_NE(r.output.find("1. p::Ends::e.in"), std::string::npos) << "the steps are the failure's text:\n" << r.output;
 
   auto errors = named(doc, "error");
   ASSERT_EQ(errors.size(), 1u);
@@ -78,7 +79,8 @@ TEST(VerifyJUnit, StructureOfHoldingFailingAndErrorAssertions) {
 
 TEST(VerifyJUnit, StoppedChecksAreErrorsOfEachSemantics) {
   TempProject p(Files{{"m.rct", kModel}, {"m.assertions", "import p::*\nassertion L1: p::Loop is deadlock-free.\n"}});
-  auto r = runStdout("verify --format junit --max-states 1 " + p.path());
+  // Without the reduction Loop has two states, more than --max-states allows.
+  auto r = runStdout("verify --format junit --max-states 1 --no-reduction " + p.path());
   const XmlCheck doc = checkXml(r.output);
   ASSERT_TRUE(doc.ok) << doc.error << "\n" << r.output;
   EXPECT_EQ(named(doc, "testcase").size(), 2u);
