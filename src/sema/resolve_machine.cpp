@@ -55,11 +55,20 @@ void Resolver::resolveMachine(const ContainerDecl& machine, const FileScope& fs)
 void Resolver::resolveNodeContainer(const ContainerDecl& c, Ctx& ctx) {
   const ContainerDecl* outer = ctx.container;
   ctx.container = &c;
+  // The container's nodes by name, once for all its transitions.
+  NodeIndex nodes;
+  for (const auto& i : c.items)
+    if (isNodeDecl(*i)) {
+      const auto* d = static_cast<const Decl*>(i.get());
+      nodes.all.push_back(d);
+      auto& same = nodes.byName[d->name.text];
+      if (std::find(same.begin(), same.end(), d) == same.end()) same.push_back(d);
+    }
   for (const auto& i : c.items) {
     if (const auto* s = as<StateDecl>(i.get()))
       resolveNodeContainer(*s, ctx);
     else if (const auto* t = as<TransitionDecl>(i.get()))
-      resolveTransition(*t, c, ctx);
+      resolveTransition(*t, c, nodes, ctx);
     else if (const auto* a = as<StateAction>(i.get()))
       resolveStmt(a->body.get(), ctx);
     else if (const auto* cond = as<ConditionItem>(i.get()))
@@ -68,14 +77,12 @@ void Resolver::resolveNodeContainer(const ContainerDecl& c, Ctx& ctx) {
   ctx.container = outer;
 }
 
-void Resolver::resolveTransition(const TransitionDecl& t, const ContainerDecl& c, Ctx& ctx) {
-  std::vector<const Decl*> local;
-  for (const auto& i : c.items)
-    if (isNodeDecl(*i)) local.push_back(static_cast<const Decl*>(i.get()));
+void Resolver::resolveTransition(const TransitionDecl& t, const ContainerDecl& c, const NodeIndex& nodes, Ctx& ctx) {
+  const std::vector<const Decl*>& local = nodes.all;
   auto node = [&](const Name& n, bool isFrom) {
     if (n.text.empty()) return;
     std::vector<const Decl*> ok;
-    for (const Decl* d : named(local, n.text))
+    for (const Decl* d : nodes.named(n.text))
       if (isFrom ? d->kind != ItemKind::Final : d->kind != ItemKind::Initial) ok.push_back(d);
     if (ok.size() == 1) {
       bind(n, ok[0]);
@@ -86,7 +93,7 @@ void Resolver::resolveTransition(const TransitionDecl& t, const ContainerDecl& c
       return;
     }
     std::string hint;
-    auto here = named(local, n.text);
+    const auto& here = nodes.named(n.text);
     if (!here.empty()) {
       hint = isFrom ? "a transition cannot leave the final state '" + n.text + "'"
                     : "a transition cannot enter the initial junction '" + n.text + "'";

@@ -1,6 +1,7 @@
 // Private to resolve*.cpp: the resolver's state and its passes.
 #pragma once
 
+#include <unordered_map>
 #include <functional>
 
 #include "sema/resolve_internal.h"
@@ -76,7 +77,17 @@ class Resolver {
  private:
   void resolveMachine(const ast::ContainerDecl& machine, const FileScope& fs);
   void resolveNodeContainer(const ast::ContainerDecl& c, Ctx& ctx);
-  void resolveTransition(const ast::TransitionDecl& t, const ast::ContainerDecl& c, Ctx& ctx);
+  // The nodes of one container, and by name (resolveNodeContainer builds it once).
+  struct NodeIndex {
+    std::vector<const ast::Decl*> all;
+    std::unordered_map<std::string, std::vector<const ast::Decl*>> byName;
+    const std::vector<const ast::Decl*>& named(const std::string& name) const {
+      static const std::vector<const ast::Decl*> kNone;
+      auto it = byName.find(name);
+      return it == byName.end() ? kNone : it->second;
+    }
+  };
+  void resolveTransition(const ast::TransitionDecl& t, const ast::ContainerDecl& c, const NodeIndex& nodes, Ctx& ctx);
   void resolveComm(const ast::Communication& comm, Ctx& ctx);
   void resolveStmt(const ast::Stmt* s, Ctx& ctx);
   void resolveVariableRef(const ast::QualifiedName& qn, Ctx& ctx, const char* what);

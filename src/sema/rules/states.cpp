@@ -4,6 +4,7 @@
 // FS2 and FS3 (a final has no actions, sub-nodes or transitions) cannot be violated: the grammar
 // gives `final` no body. FS1 and IJ1 are mostly prevented by linking (L1); they are reported
 // here only when a reference did resolve to such a node.
+#include <unordered_map>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -214,13 +215,22 @@ void checkTransition(const Model& model, const ContainerDecl& c, const NodeMap& 
 // IJ2, J1, J2 and PJ3: counting the transitions at each node, by name within the container
 // (as linking does), so an unresolved transition elsewhere does not matter.
 void checkNodeDegrees(const ContainerDecl& c, Reporter& report) {
-  std::vector<const TransitionDecl*> transitions = transitionsOf(c);
+  // The transitions leaving and entering each node name, gathered once (a machine may have
+  // tens of thousands of states: a scan per node would be quadratic).
+  std::unordered_map<std::string, std::vector<const TransitionDecl*>> leaving, entering;
+  for (const auto* t : transitionsOf(c)) {
+    leaving[t->from.text].push_back(t);
+    entering[t->to.text].push_back(t);
+  }
+  static const std::vector<const TransitionDecl*> kNone;
+  auto of = [](const auto& map, const std::string& name) -> const std::vector<const TransitionDecl*>& {
+    auto it = map.find(name);
+    return it == map.end() ? kNone : it->second;
+  };
   for (const Decl* n : nodesOf(c)) {
-    std::vector<const TransitionDecl*> out, in;
-    for (const auto* t : transitions) {
-      if (t->from.text == n->name.text) out.push_back(t);
-      if (t->to.text == n->name.text) in.push_back(t);
-    }
+    if (!isInitial(n) && !isJunction(n) && !isProbabilistic(n)) continue;
+    const auto& out = of(leaving, n->name.text);
+    const auto& in = of(entering, n->name.text);
     if (isInitial(n)) {
       if (out.empty()) {
         report.error("IJ2", n->name.range,
