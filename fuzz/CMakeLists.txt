@@ -21,6 +21,6 @@ endfunction()
 rc_fuzz_target(frontend DEPS rc_sema EXT .rct,.assertions MUTATIONS 4000
                SEEDS ${PROJECT_SOURCE_DIR}/examples ${RC_FUZZ_SEEDS}/robochart-tests/test1)
 rc_fuzz_target(csp DEPS rc_csp EXT .csp MUTATIONS 10000
-               SEEDS ${PROJECT_SOURCE_DIR}/fuzz/seeds/csp)
+               SEEDS ${PROJECT_SOURCE_DIR}/fuzz/seeds/csp ${RC_FUZZ_SEEDS}/navigation-case-study/RoboChart/csp-gen/instantiations.csp)
 rc_fuzz_target(scenario DEPS rc_sim EXT .json MUTATIONS 20000 SEEDS ${PROJECT_SOURCE_DIR}/examples)
 rc_fuzz_target(trace DEPS rc_semantics rc_sema EXT .txt MUTATIONS 10000 SEEDS ${PROJECT_SOURCE_DIR}/fuzz/seeds/trace)

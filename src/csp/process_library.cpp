@@ -93,6 +93,7 @@ ProcessLibrary::~ProcessLibrary() {
 
 bool ProcessLibrary::load(const Script& script) {
   eval_.load(script);
+  isProcessCache_.clear();  // new definitions may change the answers
   std::map<std::string, bool, std::less<>> seen;
   bool ok = true;
   for (const Decl& d : script.decls) loadDecl(d, false, false, seen, ok);
@@ -166,14 +167,26 @@ const std::vector<ProcessClause>* ProcessLibrary::clauses(std::string_view name)
   return g.clauses.empty() ? nullptr : &g.clauses;
 }
 
+// Memoised per name: definitions that refer to each other through both branches of `if`s
+// (RoboTool's instantiations.csp does) would otherwise be walked exponentially often. A name
+// met again while its own answer is being worked out is not (yet) a process, so cycles end.
 bool ProcessLibrary::isProcessName(std::string_view name, int depth) {
   if (depth > 64) return false;
   auto it = globals_.find(name);
   if (it == globals_.end()) return isModelProcess(name);
   if (!it->second.clauses.empty()) return true;
+  auto cached = isProcessCache_.find(name);
+  if (cached != isProcessCache_.end()) return cached->second == Answer::Yes;
+  auto& answer = isProcessCache_[std::string(name)];
+  answer = Answer::Working;
+  bool result = false;
   for (const Decl* d : it->second.expressionDecls)
-    if (d->body && isProcessExpr(*d->body, depth + 1)) return true;
-  return false;
+    if (d->body && isProcessExpr(*d->body, depth + 1)) {
+      result = true;
+      break;
+    }
+  isProcessCache_[std::string(name)] = result ? Answer::Yes : Answer::No;
+  return result;
 }
 
 bool ProcessLibrary::isProcessExpr(const Expr& e, int depth) {

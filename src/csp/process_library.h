@@ -87,6 +87,9 @@ class ProcessLibrary {
   DiagnosticEngine& diags_;
   ModelResolver* resolver_;
   std::map<std::string, Global, std::less<>> globals_;
+  // isProcessName's answers for names with expression definitions (cleared by load()).
+  enum class Answer : std::uint8_t { Working, Yes, No };
+  std::map<std::string, Answer, std::less<>> isProcessCache_;
   std::map<std::string, const Decl*, std::less<>> channelDecls_;
   std::map<std::string, std::optional<std::vector<std::vector<Value>>>, std::less<>> channelCache_;
   std::map<const Decl*, ProcPtr> converted_;
