@@ -61,5 +61,6 @@ for b in data["benchmarks"]:
     print(f"  {int(b['robots'])} robot{'s' if b['robots'] > 1 else ''}: {f:.0f}x real time{extra}{aim}")
 PY
 scripts/bench-case-study.sh "$build/src/cli/robochart"
+scripts/bench-checker.sh "$build"
 scripts/bench-codegen.sh "$build"
 rm -f "$out"
