@@ -128,7 +128,27 @@ def raw_rows():
         if t is not None:
             label += f", --threads {t}"
         out_rows.append(dict(name=label, states=int(m.group(1)), seconds=float(m.group(3)), threads=t or 1, rss=rss))
+    if thread_counts[0] is not None and out_rows:
+        # What the machine gives two threads right now: two independent one-thread runs at once.
+        # On a shared VM this is often well below 2, and it bounds what --threads 2 can show.
+        cmd = [bin, "explore", d, "--target", "Counters", "--set", f"core_nat={{0..{raw_k}}}", "--no-warnings", *extra,
+               "--threads", "1"]
+        outs = [tempfile.TemporaryFile() for _ in range(2)]
+        procs = [subprocess.Popen(cmd, stdout=o, stderr=subprocess.DEVNULL) for o in outs]
+        times = []
+        for p, o in zip(procs, outs):
+            p.wait()
+            o.seek(0)
+            m = re.search(r"\(([0-9.]+) s\)", o.read().decode())
+            if m:
+                times.append(float(m.group(1)))
+        if len(times) == 2:
+            global machine_parallelism
+            machine_parallelism = 2 * out_rows[0]["seconds"] / max(times)
     return out_rows
+
+
+machine_parallelism = None
 
 
 spin = spin_row()
@@ -174,5 +194,8 @@ if raw:
     print(f"  raw exploration: {one['rate'] / 1e6:.2f} M states/s per core (aim >= 4 M: {one['rate'] / 4e6:.2f}x the aim), "
           f"{one['bps']:.1f} B/state (aim <= 20: {20 / one['bps']:.2f}x the aim)")
 speedup(raw, "raw exploration")
+if machine_parallelism is not None:
+    print(f"  (the machine right now: two independent one-thread runs at once go {machine_parallelism:.2f}x as fast as one "
+          f"after the other: the ceiling for 2 threads)")
 shutil.rmtree(work, ignore_errors=True)
 PY

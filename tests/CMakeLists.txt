@@ -39,3 +39,4 @@ rc_test_binary(diagram LABEL quick DEPS rc_diagram rc_sema)
 target_compile_definitions(test_codegen PRIVATE RC_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/codegen-work")
 add_test(NAME codegen_corpus_long COMMAND test_codegen --gtest_filter=CodegenCorpusLong.*)
 set_tests_properties(codegen_corpus_long PROPERTIES LABELS long ENVIRONMENT RC_CODEGEN_LONG=1 TIMEOUT 3600)
+

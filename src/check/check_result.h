@@ -36,6 +36,14 @@ struct CheckOptions {
   const std::atomic<bool>* cancel = nullptr;  // set to true (e.g. on Ctrl-C) to stop cleanly
   // Called every few tens of thousands of expanded states (the caller throttles display).
   std::function<void(const Statistics&)> progress;
+  // Threads of a search; 0: one per core (std::thread::hardware_concurrency). Verdicts,
+  // statistics and counter-examples do not depend on it. More than one needs a system whose
+  // clone() gives instances for the other threads; otherwise the search runs on one thread.
+  unsigned threads = 1;
+  // The smallest batch of states expanded on several threads (a smaller batch is expanded on
+  // the calling thread alone, and a search that never has one never clones its system). Tests
+  // set 1 so that tiny systems take the parallel path; it does not change any result.
+  std::size_t minParallelBatch = 512;
 };
 
 // One transition of a counter-example and the state it leads to.

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstring>
+#include <memory>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -29,6 +30,15 @@ namespace {
 class SelfProduct final : public TransitionSystem {
  public:
   explicit SelfProduct(TransitionSystem& base) : base_(base), width_(base.stateWidth()) {}
+  explicit SelfProduct(std::unique_ptr<TransitionSystem> base) : SelfProduct(*base) { ownedBase_ = std::move(base); }
+
+  std::unique_ptr<TransitionSystem> clone() override {
+    auto base = base_.clone();
+    if (!base) return nullptr;
+    return std::make_unique<SelfProduct>(std::move(base));
+  }
+  const std::optional<std::string>& runtimeError() const override { return base_.runtimeError(); }
+  void expansionOrder(std::uint64_t order) override { base_.expansionOrder(order); }
 
   std::size_t eventCount() const override { return base_.eventCount(); }
   std::string_view eventName(EventId event) const override { return base_.eventName(event); }
@@ -147,6 +157,7 @@ class SelfProduct final : public TransitionSystem {
     }
   }
 
+  std::unique_ptr<TransitionSystem> ownedBase_;  // a clone's own copy of the base
   TransitionSystem& base_;
   std::size_t width_;
   std::vector<Out> pOut_, qOut_;
@@ -185,7 +196,11 @@ CheckResult checkDeterministic(TransitionSystem& system, const CheckOptions& opt
   StateId culprit = kNoState;
   const SelfProduct::Violation* violation = nullptr;
   const auto outcome = explorer.run([&](StateId id, std::span<const Successor>) {
-    violation = product.violationAt(explorer.store().state(id));
+    // Recorded by whichever instance expanded the pair.
+    for (TransitionSystem* expander : explorer.systems()) {
+      violation = static_cast<SelfProduct*>(expander)->violationAt(explorer.store().state(id));
+      if (violation != nullptr) break;
+    }
     if (violation == nullptr) return false;
     culprit = id;
     return true;

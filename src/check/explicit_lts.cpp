@@ -63,6 +63,32 @@ std::string ExplicitLts::describeState(std::string_view state) const {
   return fmt::format("s{}", index);
 }
 
+namespace {
+
+// Another thread's handle on an ExplicitLts: forEachSuccessor only reads the LTS, so the
+// threads can share it.
+class ExplicitLtsView final : public TransitionSystem {
+ public:
+  explicit ExplicitLtsView(ExplicitLts& lts) : lts_(lts) {}
+  std::size_t eventCount() const override { return lts_.eventCount(); }
+  std::string_view eventName(EventId event) const override { return lts_.eventName(event); }
+  std::optional<EventId> tockEvent() const override { return lts_.tockEvent(); }
+  std::size_t stateWidth() const override { return lts_.stateWidth(); }
+  void initialState(std::string& out) override { lts_.initialState(out); }
+  void forEachSuccessor(std::string_view state, SuccessorCallback callback) override {
+    lts_.forEachSuccessor(state, callback);
+  }
+  std::string describeState(std::string_view state) const override { return lts_.describeState(state); }
+  std::unique_ptr<TransitionSystem> clone() override { return std::make_unique<ExplicitLtsView>(lts_); }
+
+ private:
+  ExplicitLts& lts_;
+};
+
+}  // namespace
+
+std::unique_ptr<TransitionSystem> ExplicitLts::clone() { return std::make_unique<ExplicitLtsView>(*this); }
+
 Explicated explicate(TransitionSystem& system, const CheckOptions& options) {
   Explicated out;
   for (std::size_t e = 0; e < system.eventCount(); ++e)

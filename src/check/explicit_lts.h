@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -53,6 +54,8 @@ class ExplicitLts final : public TransitionSystem {
   void forEachSuccessor(std::string_view state, SuccessorCallback callback) override;
   // The state's name, or `s<index>` when it has none.
   std::string describeState(std::string_view state) const override;
+  // A view of this LTS (expanding only reads it): valid while this LTS lives unchanged.
+  std::unique_ptr<TransitionSystem> clone() override;
 
  private:
   struct State {

@@ -91,6 +91,15 @@ class NormalForm {
   // For messages: the union of the initials of the node's stable states that can do tock.
   std::vector<Label> tockStateInitials(NodeId node, Label tock) const;
 
+  // The node's successors (after expand): one per label, sorted by label.
+  struct Successor {
+    Label label;
+    NodeId node;
+  };
+  std::span<const Successor> successors(NodeId node) const {
+    return {successorPool_.data() + nodes_[node].successorsBegin, nodes_[node].successorsEnd - nodes_[node].successorsBegin};
+  }
+
   std::span<const std::uint32_t> states(NodeId node) const {
     return {statePool_.data() + nodes_[node].statesBegin, nodes_[node].statesEnd - nodes_[node].statesBegin};
   }
@@ -104,11 +113,6 @@ class NormalForm {
     std::uint32_t acceptancesBegin = 0, acceptancesEnd = 0;
     bool expanded = false, divergent = false;
   };
-  struct Successor {
-    Label label;
-    NodeId node;
-  };
-
   void expandNow(NodeId node);
   // The τ-closure of `seeds`, sorted (overwrites `closure_`).
   void closeUnderTau(const std::vector<std::uint32_t>& seeds);

@@ -104,7 +104,10 @@ CheckResult checkRefinement(TransitionSystem& spec, TransitionSystem& impl, Refi
   StateId culprit = kNoState;
   const RefinementProduct::Violation* violation = nullptr;
   const auto outcome = explorer.run([&](StateId id, std::span<const Successor> successors) {
-    violation = product.violationAt(explorer.store().state(id));
+    for (TransitionSystem* expander : explorer.systems()) {  // recorded by the instance that expanded it
+      violation = static_cast<RefinementProduct*>(expander)->violationAt(explorer.store().state(id));
+      if (violation != nullptr) break;
+    }
     if (violation != nullptr) {
       culprit = id;
       return true;

@@ -1,6 +1,7 @@
 #include "check/refinement_product.h"
 
 #include <algorithm>
+#include <mutex>
 #include <cstring>
 #include <unordered_map>
 
@@ -30,6 +31,56 @@ RefinementProduct::RefinementProduct(NormalForm& normal, TransitionSystem& spec,
   implTock_ = tockOf(impl);
   specTock_ = tockOf(spec);
   if (implTock_ != kTau) toSpec_[implTock_] = specTock_;  // tock matches tock whatever its name
+}
+
+RefinementProduct::RefinementProduct(const RefinementProduct& other, std::unique_ptr<TransitionSystem> impl)
+    : shared_(other.shared_), ownedImpl_(std::move(impl)), normal_(other.normal_), impl_(*ownedImpl_),
+      model_(other.model_), implWidth_(other.implWidth_), toSpec_(other.toSpec_), specByName_(other.specByName_),
+      implTock_(other.implTock_), specTock_(other.specTock_), offeredStamp_(other.offeredStamp_.size(), 0) {}
+
+std::unique_ptr<TransitionSystem> RefinementProduct::clone() {
+  auto impl = impl_.clone();
+  if (!impl) return nullptr;
+  shared_->concurrent.store(true);
+  return std::unique_ptr<TransitionSystem>(new RefinementProduct(*this, std::move(impl)));
+}
+
+const RefinementProduct::CachedNode& RefinementProduct::node(NodeId id) {
+  if (id < cache_.size() && cache_[id].present) return cache_[id];
+  std::unique_lock<std::mutex> lock(shared_->mutex, std::defer_lock);
+  if (shared_->concurrent.load(std::memory_order_relaxed)) lock.lock();
+  if (cache_.size() <= id) cache_.resize(std::size_t{id} + 1);
+  CachedNode& cached = cache_[id];
+  cached.present = true;
+  cached.divergent = normal_.divergent(id);
+  cached.successorsBegin = cached.successorsEnd = static_cast<std::uint32_t>(cachedSuccessors_.size());
+  cached.acceptancesBegin = cached.acceptancesEnd = static_cast<std::uint32_t>(acceptanceStarts_.size() - 1);
+  // Below a divergent node the FD specification allows anything: nothing is expanded there.
+  if (model_ == RefinementModel::FailuresDivergences && cached.divergent) return cached;
+  normal_.expand(id);
+  for (const NormalForm::Successor& successor : normal_.successors(id)) cachedSuccessors_.push_back(successor);
+  cached.successorsEnd = static_cast<std::uint32_t>(cachedSuccessors_.size());
+  for (std::size_t k = 0; k < normal_.acceptanceCount(id); ++k) {
+    const auto labels = normal_.acceptance(id, k);
+    acceptanceLabels_.insert(acceptanceLabels_.end(), labels.begin(), labels.end());
+    acceptanceStarts_.push_back(static_cast<std::uint32_t>(acceptanceLabels_.size()));
+  }
+  cached.acceptancesEnd = static_cast<std::uint32_t>(acceptanceStarts_.size() - 1);
+  return cached;
+}
+
+NodeId RefinementProduct::successorOf(const CachedNode& node, Label specLabel) const {
+  const NormalForm::Successor* begin = cachedSuccessors_.data() + node.successorsBegin;
+  const NormalForm::Successor* end = cachedSuccessors_.data() + node.successorsEnd;
+  // Nodes have few successors; a linear scan beats a binary search on short lists.
+  if (end - begin <= 8) {
+    for (const NormalForm::Successor* s = begin; s != end; ++s)
+      if (s->label == specLabel) return s->node;
+    return kNoNode;
+  }
+  const NormalForm::Successor* found =
+      std::lower_bound(begin, end, specLabel, [](const NormalForm::Successor& s, Label l) { return s.label < l; });
+  return found != end && found->label == specLabel ? found->node : kNoNode;
 }
 
 Label RefinementProduct::mapEvent(Label implEvent) {
@@ -69,10 +120,10 @@ bool RefinementProduct::offered(Label specLabel) const {
 
 // Some minimal acceptance of the node is offered whole: the implementation's refusal (what
 // lies outside its offers) is one the specification can make too.
-bool RefinementProduct::refusalAllowed(NodeId node) const {
-  for (std::size_t k = 0; k < normal_.acceptanceCount(node); ++k) {
+bool RefinementProduct::refusalAllowed(const CachedNode& node) const {
+  for (std::uint32_t k = node.acceptancesBegin; k < node.acceptancesEnd; ++k) {
     bool all = true;
-    for (Label label : normal_.acceptance(node, k)) all = all && offered(label);
+    for (std::uint32_t i = acceptanceStarts_[k]; i < acceptanceStarts_[k + 1]; ++i) all = all && offered(acceptanceLabels_[i]);
     if (all) return true;
   }
   return false;
@@ -86,8 +137,8 @@ void RefinementProduct::forEachSuccessor(std::string_view pair, SuccessorCallbac
   const NodeId node = nodeOf(pair);
   // After ✓ nothing is observed; below a divergent node the FD specification allows anything.
   if (normal_.terminated(node)) return;
-  if (model_ == RefinementModel::FailuresDivergences && normal_.divergent(node)) return;
-  normal_.expand(node);
+  const CachedNode& here = this->node(node);  // a reference into cache_: no node is fetched below
+  if (model_ == RefinementModel::FailuresDivergences && here.divergent) return;
   const std::string_view implState = implOf(pair);
 
   // One pass over the implementation's transitions: moves are emitted as they come, while the
@@ -117,7 +168,7 @@ void RefinementProduct::forEachSuccessor(std::string_view pair, SuccessorCallbac
     const Label spec = label == kTick ? kTick : mapEvent(label);
     if (label == kTick) stable = false;
     else if (spec != kTau) offeredStamp_[spec] = generation_;
-    const NodeId successor = spec == kTau ? kNoNode : normal_.successor(node, spec);
+    const NodeId successor = spec == kTau ? kNoNode : successorOf(here, spec);
     if (successor == kNoNode) {
       violate({Violation::Kind::Event, label, std::string(next), kNoNode, {}});
       return;
@@ -132,8 +183,12 @@ void RefinementProduct::forEachSuccessor(std::string_view pair, SuccessorCallbac
   if (!outs_.empty()) {
     // The refusal recorded before these tocks is everything the state does not offer; an
     // unstable state records none, so its tocks follow the traces successor.
-    const NodeId tockNode =
-        stable ? normal_.tockAfterRefusal(node, specTock_, [this](Label l) { return offered(l); }) : kNoNode;
+    NodeId tockNode = kNoNode;
+    if (stable) {  // may create a node: under the lock
+      std::unique_lock<std::mutex> lock(shared_->mutex, std::defer_lock);
+      if (shared_->concurrent.load(std::memory_order_relaxed)) lock.lock();
+      tockNode = normal_.tockAfterRefusal(node, specTock_, [this](Label l) { return offered(l); });
+    }
     for (const Out& out : outs_) {
       if (!stable) {
         emit(callback, implTock_, out.node, target(out));
@@ -144,7 +199,7 @@ void RefinementProduct::forEachSuccessor(std::string_view pair, SuccessorCallbac
       }
     }
   }
-  if (!violated && stable && model_ != RefinementModel::Traces && !refusalAllowed(node))
+  if (!violated && stable && model_ != RefinementModel::Traces && !refusalAllowed(here))
     violate({Violation::Kind::Refusal, kTau, {}, kNoNode, {}});
   if (violated) {
     // Keep the offers for the message (rare: only at a violating pair).

@@ -5,6 +5,9 @@
 // before visiting them, so "the last expansion" is not the pair being visited).
 #pragma once
 
+#include <atomic>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -26,6 +29,12 @@ class RefinementProduct final : public TransitionSystem {
   std::size_t stateWidth() const override { return implWidth_ == 0 ? 0 : 4 + implWidth_; }
   void initialState(std::string& out) override;
   void forEachSuccessor(std::string_view pair, SuccessorCallback callback) override;
+  // A product over a clone of the implementation sharing this one's normal form, whose nodes
+  // are then created and read under a lock (a node's id is part of the pair's bytes, so every
+  // thread must intern nodes in the one normal form).
+  std::unique_ptr<TransitionSystem> clone() override;
+  const std::optional<std::string>& runtimeError() const override { return impl_.runtimeError(); }
+  void expansionOrder(std::uint64_t order) override { impl_.expansionOrder(order); }
 
   Label specTock() const { return specTock_; }  // kTau when the specification has none
   static NodeId nodeOf(std::string_view pair);
@@ -56,9 +65,27 @@ class RefinementProduct final : public TransitionSystem {
   std::string_view target(const Out& out) const { return {arena_.data() + out.offset, out.size}; }
   void emit(SuccessorCallback callback, Label label, NodeId node, std::string_view implState);
   bool offered(Label specLabel) const;  // during a pair's expansion
-  bool refusalAllowed(NodeId node) const;
+  // This instance's copy of an expanded node (nodes never change once expanded, so each
+  // instance reads its own copy without a lock; it is made under the lock).
+  struct CachedNode {
+    bool present = false, divergent = false;
+    std::uint32_t successorsBegin = 0, successorsEnd = 0;
+    std::uint32_t acceptancesBegin = 0, acceptancesEnd = 0;  // into acceptanceStarts_
+  };
+  const CachedNode& node(NodeId id);
+  NodeId successorOf(const CachedNode& node, Label specLabel) const;
+  bool refusalAllowed(const CachedNode& node) const;
   void record(std::string_view pair, Violation violation);
 
+  // Shared by a product and its clones.
+  struct Shared {
+    std::mutex mutex;  // held for the normal form once there are clones
+    std::atomic<bool> concurrent{false};
+  };
+  RefinementProduct(const RefinementProduct& other, std::unique_ptr<TransitionSystem> impl);
+
+  std::shared_ptr<Shared> shared_ = std::make_shared<Shared>();
+  std::unique_ptr<TransitionSystem> ownedImpl_;  // a clone's own copy of the implementation
   NormalForm& normal_;
   TransitionSystem& impl_;
   RefinementModel model_;
@@ -75,6 +102,10 @@ class RefinementProduct final : public TransitionSystem {
   std::vector<std::uint32_t> offeredStamp_;  // per spec event (and ✓ last): generation if offered
   std::uint32_t generation_ = 0;
   std::unordered_map<std::string, Violation> violations_;
+  std::vector<CachedNode> cache_;
+  std::vector<NormalForm::Successor> cachedSuccessors_;
+  std::vector<std::uint32_t> acceptanceStarts_{0};
+  std::vector<Label> acceptanceLabels_;
 };
 
 }  // namespace rc::check

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,20 @@ class RenamedSystem final : public TransitionSystem {
     inner_.forEachSuccessor(state, callback);
   }
   std::string describeState(std::string_view state) const override { return inner_.describeState(state); }
+  std::unique_ptr<TransitionSystem> clone() override {
+    auto inner = inner_.clone();
+    if (!inner) return nullptr;
+    return std::unique_ptr<TransitionSystem>(new RenamedSystem(std::move(inner), names_));
+  }
+  const std::optional<std::string>& runtimeError() const override { return inner_.runtimeError(); }
+  void expansionOrder(std::uint64_t order) override { inner_.expansionOrder(order); }
   const TransitionSystem& inner() const { return inner_; }
 
  private:
+  RenamedSystem(std::unique_ptr<TransitionSystem> inner, std::vector<std::string> names)
+      : ownedInner_(std::move(inner)), inner_(*ownedInner_), names_(std::move(names)) {}
+
+  std::unique_ptr<TransitionSystem> ownedInner_;  // a clone's own copy of the inner system
   TransitionSystem& inner_;
   std::vector<std::string> names_;
 };

@@ -74,8 +74,7 @@ bool StateStore::equalsStored(StateId id, std::string_view state) const {
   return stored.size() == state.size() && std::memcmp(stored.data(), state.data(), state.size()) == 0;
 }
 
-StateId StateStore::find(std::string_view state) const {
-  const std::uint64_t hash = hashBytes(state);
+StateId StateStore::findHashed(std::string_view state, std::uint64_t hash) const {
   const std::uint64_t tag = hash >> 32;
   const std::size_t mask = table_.size() - 1;
   for (std::size_t i = slotIndex(hash);; i = (i + 1) & mask) {

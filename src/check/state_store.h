@@ -56,8 +56,9 @@ class StateStore {
     }
   }
 
-  // The id of `state`, or kNoState.
-  StateId find(std::string_view state) const;
+  // The id of `state`, or kNoState. Several threads may call find while nothing inserts.
+  StateId find(std::string_view state) const { return findHashed(state, hashBytes(state)); }
+  StateId findHashed(std::string_view state, std::uint64_t hash) const;
 
   // The bytes of a state; the view is invalidated by the next insert.
   std::string_view state(StateId id) const;

@@ -14,6 +14,11 @@ std::string TransitionSystem::describeState(std::string_view state) const {
   return out;
 }
 
+const std::optional<std::string>& TransitionSystem::runtimeError() const {
+  static const std::optional<std::string> kNone;
+  return kNone;
+}
+
 std::string labelName(const TransitionSystem& system, Label label) {
   if (label == kTau) return "τ";
   if (label == kTick) return "✓";

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -86,6 +87,27 @@ class TransitionSystem {
   // A human-readable description of a state for counter-examples (the configuration of every
   // machine for RoboChart systems). The default prints the bytes in hexadecimal.
   virtual std::string describeState(std::string_view state) const;
+
+  // Another instance of this system for another thread of a search (CheckOptions::threads):
+  // the same events with the same ids and names, the same initial state and, for every state,
+  // the same transitions in the same order, sharing no mutable data with this instance (or
+  // only data made safe for concurrent use). Null when the system cannot be copied so; the
+  // search then runs on one thread. Called only from the thread that runs the search, and each
+  // clone is used by one thread at a time. The default is null.
+  virtual std::unique_ptr<TransitionSystem> clone() { return nullptr; }
+
+  // Called by a search before each forEachSuccessor (and initialState) with a number that
+  // grows with the position one thread would expand the state at: searches run later have
+  // larger numbers. A system that records something while expanding (a RoboChart system's value
+  // notes) stamps the record with it, so that records of several threads' instances can be put
+  // in the order of one thread. The default ignores it.
+  virtual void expansionOrder(std::uint64_t order) { (void)order; }
+
+  // The first error met while generating successors (RoboChart: an evaluation error), if any;
+  // errors are sticky. A search stops at the first batch of states whose expansion set it and
+  // the check's verdict is Error with this message (the same on any number of threads: the
+  // error of the smallest state id that met one). The default is never set.
+  virtual const std::optional<std::string>& runtimeError() const;
 };
 
 // "τ", "✓" or the event's name.

@@ -26,6 +26,8 @@ struct ExploreOptions {
   std::string dotFile;
   std::uint64_t maxStates = 0;
   std::uint64_t maxDotStates = 2000;
+  unsigned threads = 0;  // 0: one per core
+  std::size_t minParallelBatch = 0;  // 0: the library's default (hidden option, for tests)
   bool noWarnings = false;
 };
 
@@ -54,14 +56,17 @@ int runExplore(const ExploreOptions& opt) {
   for (const auto& w : built.warnings) fmt::print(stderr, "{}\n", w);
   if (!built.system) return fail(built.error, 1);
   semantics::RoboChartSystem& system = *built.system;
+  ThreadedBuild threaded(*project, request, built);
 
   ProgressDisplay progress;
   progress.begin(opt.target);
   check::CheckOptions options;
   options.maxStates = opt.maxStates;
+  options.threads = opt.threads;
+  if (opt.minParallelBatch != 0) options.minParallelBatch = opt.minParallelBatch;
   options.cancel = &installInterruptFlag();
   options.progress = [&progress](const check::Statistics& s) { progress.update(s); };
-  check::Explorer explorer(system, options);
+  check::Explorer explorer(threaded.system(), options);
   const bool wantDot = !opt.dotFile.empty();
   std::vector<DotEdge> edges;
   std::uint64_t deadlocked = 0, ticks = 0;
@@ -75,6 +80,8 @@ int runExplore(const ExploreOptions& opt) {
   });
   progress.end();
   const check::Statistics stats = explorer.statistics();
+  if (outcome == check::Explorer::Outcome::Limited && !interrupted() && threaded.runtimeErrorMet())
+    return fail(explorer.limitMessage(), 1);  // on several threads: the earliest state's error
   if (const auto& runtime = system.runtimeError()) return fail(*runtime, 1);
   if (outcome == check::Explorer::Outcome::Limited)
     return fail(interrupted() ? std::string("interrupted") : explorer.limitMessage(), 1);
@@ -105,6 +112,9 @@ void addExploreCommand(CLI::App& app, Action& run) {
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a type bound (core_nat={0..3}) or a constant (Stm::c=2)");
   cmd->add_option("--dot", opt->dotFile, "write the LTS in Graphviz DOT to FILE");
   cmd->add_option("--max-states", opt->maxStates, "stop after this many states");
+  cmd->add_option("--threads", opt->threads, "N: explore with N threads (default: one per core; 1: sequential)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--min-parallel-batch", opt->minParallelBatch)->group("");  // tests
   cmd->add_option("--max-dot-states", opt->maxDotStates, "the largest system --dot draws (default 2000)");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
   cmd->callback([opt, &run] { run = [opt] { return runExplore(*opt); }; });

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "check/renamed_system.h"
+#include "cli/verify_build.h"
 #include "csp/process_system.h"
 
 namespace rc::cli {
@@ -11,7 +12,7 @@ namespace {
 
 std::vector<semantics::MachineConfiguration> configurationOf(const check::TransitionSystem& system,
                                                              std::string_view state) {
-  if (const auto* rc = dynamic_cast<const semantics::RoboChartSystem*>(&system)) return rc->configuration(state);
+  if (const auto* rc = asRoboChartSystem(system)) return rc->configuration(state);
   if (const auto* renamed = dynamic_cast<const check::RenamedSystem*>(&system))
     return configurationOf(renamed->inner(), state);
   // A CSP process over model elements: the configurations of the machines inside it.

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "check/transition_system.h"
 #include "sema/driver.h"
 #include "semantics/instantiation.h"
 #include "semantics/system.h"
@@ -36,15 +37,52 @@ struct BuiltSystem {
 
 BuiltSystem buildElementSystem(const sema::Project& project, const BuildRequest& request);
 
+// The instances of one built element that the threads of a check use (check::CheckOptions::
+// threads). Neither a system nor an instantiation may be shared between threads, so each
+// other thread gets the element built again from the same request, with its own
+// instantiation: the same events and the same state bytes. Instances are built only when a
+// search asks for them (a large one), and kept for the next search of the same element and for
+// their value notes (appendOutOfBoundsNotes).
+class ThreadedBuild {
+ public:
+  // `built` is the element built from `request`; the project must outlive this object.
+  ThreadedBuild(const sema::Project& project, BuildRequest request, BuiltSystem& built);
+  ~ThreadedBuild();
+
+  // One instance as a check::TransitionSystem whose clone() takes (or builds) another.
+  class View;
+  // What the checks search: `built`'s system, cloneable.
+  check::TransitionSystem& system();
+  // Every instantiation that took part (`built`'s first), for their value notes.
+  std::vector<const semantics::ValueDomain*> domains() const;
+  // Has some instance met a runtime error (RoboChartSystem::runtimeError)?
+  bool runtimeErrorMet() const;
+
+ private:
+  struct Pool;
+  std::shared_ptr<Pool> pool_;
+  std::unique_ptr<View> primary_;
+};
+
 // "file:line:col: message" (or just the message for a diagnostic without a place).
 std::string diagnosticLine(const SourceManager& sources, const Diagnostic& d);
 
 // The values that left their finite types during a check (semantics::OutOfBoundsNote), as
 // warning lines ("warning: file:line:col: 3 * 3 = 9 is outside …"); empty when none did.
 std::vector<std::string> outOfBoundsWarnings(const SourceManager& sources, const semantics::ValueDomain& domain);
-// The same for several built systems, each distinct line once, appended to `out`.
+// The RoboChart system a check::TransitionSystem is (itself, or the instance a
+// ThreadedBuild::View searches), or null.
+const semantics::RoboChartSystem* asRoboChartSystem(const check::TransitionSystem& system);
+
+// The same for the instantiations of the threads of one element's checks (ThreadedBuild::
+// domains): the notes one thread would have kept, in the order it would have met them.
+std::vector<std::string> outOfBoundsWarnings(const SourceManager& sources,
+                                             const std::vector<const semantics::ValueDomain*>& domains);
+// The same for several built systems (and their threads' instances), each distinct line once,
+// appended to `out`.
 void collectOutOfBoundsWarnings(const SourceManager& sources, const std::vector<BuiltSystem>& built,
-                                std::vector<std::string>& out);
+                                std::vector<std::string>& out,
+                                const std::vector<std::unique_ptr<ThreadedBuild>>* threads = nullptr);
 // `message` with the note a verdict carries for them appended ("warning: <first> (and N more)").
 std::string withOutOfBoundsSummary(const std::string& message, const std::vector<std::string>& warnings);
 

@@ -69,7 +69,8 @@ class SemanticsRun {
     runChecks();
     result_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (built_.instantiation) {
-      const auto notes = outOfBoundsWarnings(project_.sources, built_.instantiation->domain());
+      const auto notes = threaded_ ? outOfBoundsWarnings(project_.sources, threaded_->domains())
+                                   : outOfBoundsWarnings(project_.sources, built_.instantiation->domain());
       result_.message = withOutOfBoundsSummary(result_.message, notes);
       if (settings_.warnings) settings_.warnings->insert(settings_.warnings->end(), notes.begin(), notes.end());
     }
@@ -93,7 +94,10 @@ class SemanticsRun {
       settings_.warnings->insert(settings_.warnings->end(), built.warnings.begin(), built.warnings.end());
     if (!built.system) return error(built.error);
     system_ = built.system.get();
+    threaded_ = std::make_unique<ThreadedBuild>(project_, request, built);
     options_.maxStates = settings_.maxStates;
+    options_.threads = settings_.threads;
+    if (settings_.minParallelBatch != 0) options_.minParallelBatch = settings_.minParallelBatch;
     options_.maxMemoryBytes = settings_.maxMemoryBytes;
     options_.cancel = settings_.cancel;
     if (settings_.progress) {
@@ -120,6 +124,13 @@ class SemanticsRun {
   bool decided(const check::CheckResult& r) {
     result_.states += r.stats.states;
     result_.transitions += r.stats.transitions;
+    // A runtime error stops the search with it as the message (on several threads, the one of
+    // the earliest state, which need not be this instance's).
+    if (r.verdict == check::Verdict::Error && (!settings_.cancel || !settings_.cancel->load()) &&
+        anyRuntimeError()) {
+      error(r.message);
+      return false;
+    }
     if (const auto& runtime = system_->runtimeError()) {
       error(*runtime);
       return false;
@@ -145,7 +156,7 @@ class SemanticsRun {
   }
 
   check::CheckResult runProperty() {
-    check::TransitionSystem& sys = *system_;
+    check::TransitionSystem& sys = threaded_->system();
     const auto kind = plan_.assertion->assertionKind;
     switch (kind) {
       case AssertionKind::DeadlockFree: {
@@ -192,8 +203,8 @@ class SemanticsRun {
   void reachable() {
     const ast::Decl* state = plan_.state;
     semantics::RoboChartSystem& sys = *system_;
-    const check::CheckResult r =
-        check::checkNoReachableState(sys, [&](std::string_view s) { return sys.isEntered(s, state); }, options_);
+    const check::CheckResult r = check::checkNoReachableState(
+        threaded_->system(), [&](std::string_view s) { return sys.isEntered(s, state); }, options_);
     if (!decided(r)) return;
     const bool found = r.verdict == check::Verdict::Fails;
     const std::string entered = fmt::format("state {} is entered", plan_.stateName);
@@ -215,7 +226,7 @@ class SemanticsRun {
   void clockInitialised() {
     semantics::RoboChartSystem& sys = *system_;
     const check::CheckResult readEarly = check::checkNoReachableState(
-        sys, [&](std::string_view s) { return sys.clockReadBeforeReset(s); }, options_);
+        threaded_->system(), [&](std::string_view s) { return sys.clockReadBeforeReset(s); }, options_);
     if (!decided(readEarly)) return;
     std::optional<RenderedBehaviour> why;  // why the clock is not initialised
     std::optional<RenderedBehaviour> resetWitness;
@@ -223,7 +234,7 @@ class SemanticsRun {
       why = behaviour(readEarly, fmt::format("since({}) is evaluated before any #{}", plan_.clockName, plan_.clockName));
     } else {
       const check::CheckResult reset = check::checkNoReachableState(
-          sys, [&](std::string_view s) { return sys.clockResetSeen(s); }, options_);
+          threaded_->system(), [&](std::string_view s) { return sys.clockResetSeen(s); }, options_);
       if (!decided(reset)) return;
       if (reset.verdict == check::Verdict::Holds)
         why = noBehaviour(result_.semantics, fmt::format("clock {} is never reset (no #{} is reachable)",
@@ -255,6 +266,8 @@ class SemanticsRun {
   bool timed_;
   BuiltSystem built_;  // alive until the result is rendered (its domain holds the value notes)
   semantics::RoboChartSystem* system_ = nullptr;
+  std::unique_ptr<ThreadedBuild> threaded_;  // system_ and its instances for other threads
+  bool anyRuntimeError() const { return threaded_ && threaded_->runtimeErrorMet(); }
   check::CheckOptions options_;
   SemanticsResult result_;
 };

@@ -19,6 +19,8 @@ struct VerifySettings {
   std::vector<std::string> roots;
   std::uint64_t maxStates = 0;
   std::size_t maxMemoryBytes = 0;
+  unsigned threads = 1;  // check::CheckOptions::threads (0: one per core)
+  std::size_t minParallelBatch = 0;  // check::CheckOptions::minParallelBatch; 0: its default
   const std::atomic<bool>* cancel = nullptr;
   ProgressDisplay* progress = nullptr;
   // Instantiation / build warnings, each reported once by the caller.

@@ -28,6 +28,8 @@ struct VerifyOptions {
   std::vector<std::string> sets;
   std::uint64_t maxStates = 0;
   std::string maxMemory;
+  unsigned threads = 0;  // 0: one per core
+  std::size_t minParallelBatch = 0;  // 0: the library's default (hidden option, for tests)
   bool noWarnings = false;
   bool allowEmpty = false;
   std::vector<std::string> only;
@@ -116,6 +118,8 @@ int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
   settings.roots = rootFolders(paths);
   settings.maxStates = opt.maxStates;
   settings.maxMemoryBytes = maxMemory;
+  settings.threads = opt.threads;
+  settings.minParallelBatch = opt.minParallelBatch;
   settings.cancel = &installInterruptFlag();
   settings.progress = &progress;
   settings.warnings = &warnings;
@@ -196,6 +200,12 @@ void addVerifyCommand(CLI::App& app, Action& run) {
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a type bound (core_nat={0..3}) or a constant (Stm::c=2)");
   cmd->add_option("--max-states", opt->maxStates, "stop a check after this many states (verdict error)");
   cmd->add_option("--max-memory", opt->maxMemory, "stop a check when its visited set exceeds SIZE (2G, 500M)");
+  cmd->add_option("--threads", opt->threads,
+                  "N: search with N threads (default: one per core; 1: sequential); verdicts, state counts and "
+                  "counter-examples do not depend on it")
+      ->check(CLI::PositiveNumber);
+  // Tests: expand even the smallest batches on several threads (results do not change).
+  cmd->add_option("--min-parallel-batch", opt->minParallelBatch)->group("");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print warnings");
   cmd->add_option("--only", opt->only, "check only the assertions with these names");
   cmd->add_flag("--allow-empty", opt->allowEmpty, "a project without assertions succeeds (else exit 2)");

@@ -73,7 +73,7 @@ class ProcessRun {
     if (resolver_ && settings_.warnings)
       settings_.warnings->insert(settings_.warnings->end(), resolver_->warnings().begin(), resolver_->warnings().end());
     std::vector<std::string> notes = resolver_ ? resolver_->valueWarnings() : std::vector<std::string>{};
-    collectOutOfBoundsWarnings(project_.sources, built_, notes);
+    collectOutOfBoundsWarnings(project_.sources, built_, notes, &threaded_);
     result_.message = withOutOfBoundsSummary(result_.message, notes);
     if (settings_.warnings) settings_.warnings->insert(settings_.warnings->end(), notes.begin(), notes.end());
     return std::move(result_);
@@ -238,10 +238,21 @@ class ProcessRun {
       return nullptr;
     }
     if (elementName) *elementName = b.system->elementName();
-    return b.system.get();
+    threaded_.push_back(std::make_unique<ThreadedBuild>(project_, request, b));
+    return &threaded_.back()->system();
   }
 
-  bool runtimeErrors() {
+  // `r`: the check's result. A runtime error stops a search with it as the message (on several
+  // threads, the one of the earliest state, which need not be the first instance's).
+  bool runtimeErrors(const check::CheckResult& r) {
+    const bool cancelled = settings_.cancel && settings_.cancel->load();
+    for (const auto& t : threaded_)
+      if (r.verdict == check::Verdict::Error && !cancelled && t->runtimeErrorMet()) {
+        // A specification's error reaches the message with the prefix "specification: ".
+        const std::string_view prefix = "specification: ";
+        error(r.message.rfind(prefix, 0) == 0 ? r.message.substr(prefix.size()) : r.message);
+        return true;
+      }
     for (const auto& b : built_)
       if (b.system && b.system->runtimeError()) {
         error(*b.system->runtimeError());
@@ -259,6 +270,8 @@ class ProcessRun {
     check::CheckOptions o;
     o.maxStates = settings_.maxStates;
     o.maxMemoryBytes = settings_.maxMemoryBytes;
+    o.threads = settings_.threads;
+    if (settings_.minParallelBatch != 0) o.minParallelBatch = settings_.minParallelBatch;
     o.cancel = settings_.cancel;
     return o;
   }
@@ -305,7 +318,7 @@ class ProcessRun {
     }
     result_.states += r.stats.states;
     result_.transitions += r.stats.transitions;
-    if (runtimeErrors()) return;
+    if (runtimeErrors(r)) return;
     if (r.verdict == check::Verdict::Error) {
       return error(settings_.cancel && settings_.cancel->load() ? "interrupted" : r.message);
     }
@@ -349,7 +362,7 @@ class ProcessRun {
     }
     result_.states += r.stats.states;
     result_.transitions += r.stats.transitions;
-    if (runtimeErrors()) return;
+    if (runtimeErrors(r)) return;
     if (r.verdict == check::Verdict::Error) return error(r.message);
     const bool propertyHolds = r.verdict == check::Verdict::Holds;
     if (propertyHolds != query_.negated) {
@@ -375,6 +388,7 @@ class ProcessRun {
   std::unique_ptr<csp::ProcessLibrary> library_;
   // Destroyed before the library and resolver they refer to.
   std::vector<BuiltSystem> built_;
+  std::vector<std::unique_ptr<ThreadedBuild>> threaded_;  // over built_'s systems; destroyed first
   std::vector<std::unique_ptr<csp::ProcessSystem>> processes_;
   SemanticsResult result_;
 };

@@ -31,11 +31,8 @@ struct ValueDomain::Cache {
   std::vector<OutOfBoundsNote> notes;
   std::set<std::pair<FileId, std::uint32_t>> notedPlaces;
   std::set<std::string> noted;
+  std::uint64_t order = 0;  // setNoteOrder
 };
-
-namespace {
-constexpr std::size_t kMaxNotes = 32;
-}
 
 bool ValueDomain::wantsNote(SourceRange where) const {
   return cache_->notes.size() < kMaxNotes && (!where.valid() || !cache_->notedPlaces.count({where.file, where.begin}));
@@ -47,8 +44,10 @@ void ValueDomain::noteOutOfBounds(SourceRange where, std::string what) const {
   if (where.valid() ? !cache_->notedPlaces.insert({where.file, where.begin}).second
                     : !cache_->noted.insert(what).second)
     return;
-  cache_->notes.push_back({where, std::move(what)});
+  cache_->notes.push_back({where, std::move(what), cache_->order});
 }
+
+void ValueDomain::setNoteOrder(std::uint64_t order) const { cache_->order = order; }
 
 std::vector<OutOfBoundsNote> ValueDomain::outOfBoundsNotes() const { return cache_->notes; }
 

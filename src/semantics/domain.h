@@ -44,6 +44,7 @@ struct Bounds {
 struct OutOfBoundsNote {
   SourceRange where;  // the expression or statement, when known
   std::string what;   // "3 * 3 = 9 is outside core_int = {-2..8}: the result stays 3"
+  std::uint64_t order = 0;  // when it was met: the setNoteOrder value then
 };
 
 // Why an operation gave no value.
@@ -87,6 +88,11 @@ class ValueDomain {
   // that a value saturating on every successor does not format a message every time.
   bool wantsNote(SourceRange where) const;
   std::vector<OutOfBoundsNote> outOfBoundsNotes() const;
+  static constexpr std::size_t kMaxNotes = 32;  // notes kept at most
+  // Stamps the notes met from now on (a search sets the position of the state it expands, so
+  // that the notes of several threads' domains can be merged in the order one thread meets
+  // them: check::TransitionSystem::expansionOrder).
+  void setNoteOrder(std::uint64_t order) const;
   // `core_nat = {0..2}`-style text of a numeric type's bound, for such notes.
   std::string boundDescription(const sema::Type* type) const;
 
