@@ -32,7 +32,8 @@ struct Statistics {
 
 struct CheckOptions {
   std::uint64_t maxStates = 0;       // 0: no limit; else stop with Verdict::Error beyond it
-  std::size_t maxMemoryBytes = 0;    // 0: no limit; checked against the visited set's size
+  std::size_t maxMemoryBytes = 0;    // 0: no limit; else the whole process's resident memory
+                                     // (read every 1024 states and before the visited set grows)
   const std::atomic<bool>* cancel = nullptr;  // set to true (e.g. on Ctrl-C) to stop cleanly
   // Called every few tens of thousands of expanded states (the caller throttles display).
   std::function<void(const Statistics&)> progress;

@@ -6,6 +6,10 @@
 #include <mutex>
 #include <thread>
 
+#include <unistd.h>
+
+#include <cstdio>
+
 #include <fmt/format.h>
 
 namespace rc::check {
@@ -23,6 +27,18 @@ constexpr std::size_t kBatchBytes = std::size_t{32} << 20;
 // (their table slots prefetched first, so the misses overlap) and then they are visited.
 constexpr std::size_t kVisitBatch = 16;
 constexpr StateId kChunk = 32;  // states a thread takes at a time from a batch
+
+// The process's resident memory (Linux: /proc/self/statm), or 0 when it cannot be read.
+std::size_t residentBytes() {
+  std::FILE* file = std::fopen("/proc/self/statm", "r");
+  if (file == nullptr) return 0;
+  unsigned long size = 0, resident = 0;
+  const int read = std::fscanf(file, "%lu %lu", &size, &resident);
+  std::fclose(file);
+  if (read != 2) return 0;
+  return static_cast<std::size_t>(resident) * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+constexpr unsigned kMemorySampleInterval = 1024;  // visited states between two readings
 
 unsigned resolveThreads(unsigned requested) {
   if (requested != 0) return requested;
@@ -57,6 +73,7 @@ struct Explorer::Pool {
 Explorer::Explorer(TransitionSystem& system, const CheckOptions& options)
     : system_(system), options_(options), store_(system.stateWidth()), pool_(std::make_unique<Pool>()),
       start_(std::chrono::steady_clock::now()) {
+  if (options_.maxMemoryBytes != 0) residentBytes_ = residentBytes();
   auto first = std::make_unique<Worker>();
   first->system = &system_;
   workers_.push_back(std::move(first));
@@ -80,12 +97,22 @@ bool Explorer::overLimit() {
                                 store_.size(), options_.maxStates);
     return true;
   }
-  if (options_.maxMemoryBytes != 0 && store_.memoryBytesAfterGrowth() > options_.maxMemoryBytes) {
-    limitMessage_ = fmt::format(
-        "stopped after {} states: the visited set would exceed the memory limit of {} bytes "
-        "(raise it with --max-memory)",
-        store_.size(), options_.maxMemoryBytes);
-    return true;
+  if (options_.maxMemoryBytes != 0) {
+    // The whole process: its resident memory, read every kMemorySampleInterval states and
+    // before the visited set grows, plus what that growth is about to add.
+    const std::size_t store = store_.memoryBytes(), after = store_.memoryBytesAfterGrowth();
+    if (++memorySampleCountdown_ >= kMemorySampleInterval || after > store) {
+      memorySampleCountdown_ = 0;
+      residentBytes_ = residentBytes();
+    }
+    const std::size_t process = std::max(residentBytes_, store) + (after - store);
+    if (process > options_.maxMemoryBytes) {
+      limitMessage_ = fmt::format(
+          "stopped after {} states: the process would exceed the memory limit of {} bytes (it holds {} bytes, "
+          "{} of them the visited set; raise it with --max-memory)",
+          store_.size(), options_.maxMemoryBytes, process, after);
+      return true;
+    }
   }
   return false;
 }

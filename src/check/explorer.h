@@ -107,7 +107,9 @@ class Explorer {
   std::unique_ptr<Pool> pool_;
   bool parallelFailed_ = false;  // a clone() returned null: one thread
   std::uint64_t expandedStates_ = 0, pendingBytesTotal_ = 0;
-  std::uint64_t orderBase_ = 0;  // expansionOrder of state id k: orderBase_ | k
+  std::uint64_t orderBase_ = 0;
+  std::size_t residentBytes_ = 0;  // the process's resident memory when last read (maxMemoryBytes)
+  unsigned memorySampleCountdown_ = 0;  // expansionOrder of state id k: orderBase_ | k
   std::chrono::steady_clock::time_point start_;
 };
 
