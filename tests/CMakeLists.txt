@@ -40,3 +40,4 @@ rc_test_binary(verify LABEL quick DEPS rc_verify rc_sema)
 target_compile_definitions(test_codegen PRIVATE RC_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/codegen-work")
 add_test(NAME codegen_corpus_long COMMAND test_codegen --gtest_filter=CodegenCorpusLong.*)
 set_tests_properties(codegen_corpus_long PROPERTIES LABELS long ENVIRONMENT RC_CODEGEN_LONG=1 TIMEOUT 3600)
+
