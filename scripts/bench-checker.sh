@@ -5,7 +5,7 @@
 #     skipped with a message when spin (or gcc) is missing;
 #   - `robochart verify` on the RoboChart twin `../shared/perf/counters.rct.sh N K` with
 #     `counters.assertions` ("Counters is deadlock-free") and `--set core_nat={0..K}`, with
-#     --threads 1 and 2 when the binary has that option;
+#     --threads 1 and 2 when the binary has that option, and once with --no-reduction;
 #   - raw exploration: `robochart explore` of the same family (every reachable state, no
 #     check), with `--no-reduction` when the binary has that option, at 1 and 2 threads.
 # Per row: states, seconds (SPIN: pan's "elapsed time"; robochart: the search time it reports),
@@ -89,9 +89,15 @@ def verify_rows():
     twin("counters.rct.sh", [n, k], os.path.join(d, "counters.rct"))
     shutil.copy(os.path.join(perf, "counters.assertions"), d)
     thread_counts = [1, 2] if help_has("verify", "--threads") else [None]
+    # The same question without the chase of local internal steps, where the binary has it.
+    variants = [(t, False) for t in thread_counts]
+    if help_has("verify", "--no-reduction"):
+        variants.append((thread_counts[0], True))
     out_rows = []
-    for t in thread_counts:
+    for t, unreduced in variants:
         cmd = [bin, "verify", d, "--set", f"core_nat={{0..{k}}}", "--format", "json"]
+        if unreduced:
+            cmd += ["--no-reduction"]
         if t is not None:
             cmd += ["--threads", str(t)]
         status, out, err, rss = run(cmd)
@@ -104,6 +110,8 @@ def verify_rows():
         label = f"robochart verify counters {n} {k} (deadlock-free: {a['verdict']})"
         if t is not None:
             label += f", --threads {t}"
+        if unreduced:
+            label += ", --no-reduction"
         out_rows.append(dict(name=label, states=a["states"], seconds=a["seconds"], threads=t or 1, rss=rss))
     return out_rows
 
