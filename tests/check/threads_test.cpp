@@ -280,12 +280,14 @@ TEST(Threads, RuntimeErrorOfTheEarliestStateWins) {
 TEST(Threads, SystemWithoutClonesIsSearchedOnOneThread) {
   ErringChain chain(3000, {});
   chain.cloneable_ = false;
-  Explorer explorer(chain, threads(2));
+  // The explorer keeps a reference to its options: they must outlive it.
+  const CheckOptions options = threads(2);
+  Explorer explorer(chain, options);
   EXPECT_EQ(explorer.run([](StateId, std::span<const Successor>) { return false; }), Explorer::Outcome::Exhausted);
   EXPECT_EQ(explorer.threadsUsed(), 1u);
   EXPECT_EQ(explorer.statistics().states, 3000u + 3u * 2999u);
   ErringChain cloneable(3000, {});
-  Explorer parallel(cloneable, threads(2));
+  Explorer parallel(cloneable, options);
   parallel.run([](StateId, std::span<const Successor>) { return false; });
   EXPECT_EQ(parallel.threadsUsed(), 2u);
   EXPECT_EQ(parallel.statistics().states, explorer.statistics().states);
