@@ -222,7 +222,7 @@ void addVerifyCommand(CLI::App& app, Action& run) {
   cmd->add_option("--threads", opt->threads,
                   "N: search with N threads (default: one per core; 1: sequential); verdicts, state counts and "
                   "counter-examples do not depend on it")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1u, 1024u, "a thread count from 1 to 1024"));
   // Tests: expand even the smallest batches on several threads (results do not change).
   cmd->add_option("--min-parallel-batch", opt->minParallelBatch)->group("");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print warnings");
