@@ -19,6 +19,14 @@ namespace rc::testing {
 
 using Files = std::vector<std::pair<std::string, std::string>>;
 
+// Two small machines the verify, JUnit and report tests share: Loop (one state, a triggered
+// self-transition: deadlock-free, never terminates) and Ends (reaches a final state on e).
+inline const char* const kLoopEndsModel = R"(package p
+interface I { event e }
+stm Loop { uses I initial i0 state A { } transition t0 { from i0 to A } transition t1 { from A to A trigger e } }
+stm Ends { uses I initial i0 state A { } final F transition t0 { from i0 to A } transition t1 { from A to F trigger e } }
+)";
+
 // A folder under the temporary directory named after the running test, removed at the end.
 struct TempProject {
   std::filesystem::path dir;

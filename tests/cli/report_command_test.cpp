@@ -16,11 +16,7 @@ namespace {
 
 using namespace rc::testing;
 
-const char* kModel = R"(package p
-interface I { event e }
-stm Loop { uses I initial i0 state A { } transition t0 { from i0 to A } transition t1 { from A to A trigger e } }
-stm Ends { uses I initial i0 state A { } final F transition t0 { from i0 to A } transition t1 { from A to F trigger e } }
-)";
+const char* kModel = kLoopEndsModel;
 
 const char* kAssertions = R"(import p::*
 assertion L1: p::Loop is deadlock-free.

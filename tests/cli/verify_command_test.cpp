@@ -21,11 +21,7 @@ using namespace rc::testing;
 
 // Two small machines: Loop (one state, a triggered self-transition: deadlock-free, never
 // terminates) and Ends (reaches a final state on e: terminates).
-const char* kModel = R"(package p
-interface I { event e }
-stm Loop { uses I initial i0 state A { } transition t0 { from i0 to A } transition t1 { from A to A trigger e } }
-stm Ends { uses I initial i0 state A { } final F transition t0 { from i0 to A } transition t1 { from A to F trigger e } }
-)";
+const char* kModel = kLoopEndsModel;
 
 const char* kAssertions = R"(import p::*
 assertion L1: p::Loop is deadlock-free.

@@ -13,11 +13,7 @@ namespace {
 
 using namespace rc::testing;
 
-const char* kModel = R"(package p
-interface I { event e }
-stm Loop { uses I initial i0 state A { } transition t0 { from i0 to A } transition t1 { from A to A trigger e } }
-stm Ends { uses I initial i0 state A { } final F transition t0 { from i0 to A } transition t1 { from A to F trigger e } }
-)";
+const char* kModel = kLoopEndsModel;
 
 // L1 holds in both semantics, E2 fails (Ends terminates), N1 names nothing (an error), X1 is a
 // refinement stopped by --max-states in the test that sets it.
