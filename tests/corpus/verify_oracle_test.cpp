@@ -4,6 +4,8 @@
 // known-disagreements.tsv; an unlisted disagreement fails, and so does a listed one that now
 // agrees (the list must stay true). Prints a table of every assertion and its verdict.
 #include <gtest/gtest.h>
+
+#include "cli/run_command.h"
 #include <sys/wait.h>
 
 #include <array>
@@ -82,13 +84,9 @@ FolderRun verifyFolder(const std::string& folder, const std::string& extraFlags 
                           "' --format json --max-states 2000000 --no-warnings --allow-empty " + extraFlags +
                           " 2>/dev/null";
   FolderRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  const auto run = rc::testing::runShell(cmd);
+  r.status = run.status;
+  r.out = run.output;
   return r;
 }
 

@@ -4,6 +4,8 @@
 // state and transition counts, messages and counter-examples (so their lengths). It verifies the
 // corpus twice (about 20 s on the 2-core VM: not `long`).
 #include <gtest/gtest.h>
+
+#include "cli/run_command.h"
 #include <sys/wait.h>
 
 #include <array>
@@ -29,13 +31,9 @@ VerifyRun verify(const std::string& folder, const std::string& threads) {
   const std::string cmd = std::string(RC_ROBOCHART_BIN) + " verify '" + folder +
                           "' --format json --max-states 2000000 --no-warnings --allow-empty " + threads + " 2>/dev/null";
   VerifyRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  const auto run = rc::testing::runShell(cmd);
+  r.status = run.status;
+  r.out = run.output;
   return r;
 }
 
