@@ -156,6 +156,10 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c,
     }
     if (segmentEnds) segmentEnds->push_back(total - in.size());
   }
+  decodeTail(in, layout, c);
+}
+
+void decodeTail(std::string_view in, const Layout& layout, Config& c) {
   c.shared.resize(layout.sharedTypes.size());
   for (std::size_t i = 0; i < c.shared.size(); ++i)
     c.shared[i] = decodeValue(layout.sharedTypes[i], in, layout.concreteReals, *layout.model);
@@ -184,6 +188,90 @@ void decodeConfig(std::string_view in, const Layout& layout, Config& c,
     c.clockResetSeen = b & 1;
     c.clockReadBeforeReset = b & 2;
   }
+}
+
+namespace {
+
+// Skips one varint (at most ten bytes), giving its value.
+bool skipVar(std::string_view& in, std::uint64_t* value = nullptr) {
+  std::uint64_t v = 0;
+  for (int shift = 0; shift < 70; shift += 7) {
+    if (in.empty()) return false;
+    const auto b = static_cast<unsigned char>(in.front());
+    in.remove_prefix(1);
+    v |= static_cast<std::uint64_t>(b & 0x7F) << (shift < 64 ? shift : 63);
+    if (!(b & 0x80)) {
+      if (value) *value = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+// Skips one encoded value of `type` (the inverse of nothing: decodeValue without the Value).
+// Scalars are one varint (8 bytes for a concrete real); other values are decoded and dropped,
+// which is slower but cannot disagree with decodeValue.
+bool skipValue(const sema::Type* type, std::string_view& in, const Layout& layout) {
+  using sema::TypeKind;
+  if (!type) return false;
+  switch (type->kind) {
+    case TypeKind::Real:
+      if (layout.concreteReals) {
+        if (in.size() < 8) return false;
+        in.remove_prefix(8);
+        return true;
+      }
+      [[fallthrough]];
+    case TypeKind::Nat:
+    case TypeKind::Int:
+    case TypeKind::Boolean:
+    case TypeKind::Enum:
+    case TypeKind::Given:
+      return skipVar(in);
+    case TypeKind::Unit: return true;
+    default: {
+      bool ok = true;
+      decodeValue(type, in, layout.concreteReals, *layout.model, &ok);
+      return ok;
+    }
+  }
+}
+
+}  // namespace
+
+std::size_t skipStack(std::string_view bytes, const Layout& layout, int instance) {
+  constexpr std::size_t kBad = static_cast<std::size_t>(-1);
+  const auto& defs = *layout.defs;
+  std::string_view in = bytes;
+  std::uint64_t frames = 0;
+  if (!skipVar(in, &frames)) return kBad;
+  for (std::uint64_t k = 0; k < frames; ++k) {
+    std::uint64_t defIndex = static_cast<std::uint64_t>(layout.baseDefs[instance]);
+    if (k > 0 && !(skipVar(in, &defIndex) && skipVar(in) && skipVar(in))) return kBad;  // def, parent, caller
+    if (defIndex >= defs.size()) return kBad;
+    const MachineDef& def = *defs[defIndex];
+    if (!skipVar(in) || in.empty()) return kBad;  // leaf
+    const auto modeByte = static_cast<unsigned char>(in.front());
+    in.remove_prefix(1);
+    if (!(modeByte & kIdleBit)) {
+      std::uint64_t pc = 0;
+      if (!(skipVar(in) && skipVar(in) && skipVar(in) && skipVar(in, &pc) && skipVar(in))) return kBad;
+      if (modeByte & kLatchBit) {
+        const auto mainPc = static_cast<std::int64_t>(pc >> 1) ^ -static_cast<std::int64_t>(pc & 1);
+        if (mainPc < 0 || static_cast<std::size_t>(mainPc) >= def.code.size() || !def.code[mainPc].expr) return kBad;
+        if (!skipValue(layout.model->typeOf(*def.code[mainPc].expr), in, layout)) return kBad;
+      }
+    }
+    std::size_t varints = (def.hasDuring ? 2 * static_cast<std::size_t>(def.maxDepth) : 0) + def.deadlineSlots +
+                          def.clocks.size() + (def.usesSinceEntry ? def.maxDepth : 0) + def.enabledSlots;
+    for (; varints > 0; --varints)
+      if (!skipVar(in)) return kBad;
+    for (const sema::Type* t : def.variableTypes)
+      if (!skipValue(t, in, layout)) return kBad;
+    for (const sema::Type* t : def.paramTypes)
+      if (!skipValue(t, in, layout)) return kBad;
+  }
+  return bytes.size() - in.size();
 }
 
 }  // namespace rc::semantics

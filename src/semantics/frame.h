@@ -107,5 +107,12 @@ void encodeTail(const Config& c, const Layout& layout, std::string& out);
 // offset just past its segment in `bytes`.
 void decodeConfig(std::string_view bytes, const Layout& layout, Config& c,
                   std::vector<std::size_t>* segmentEnds = nullptr);
+// Decodes only the tail (`bytes` starts where the last instance's segment ends) into `c`'s
+// shared variables, copies, buffers and clock flags.
+void decodeTail(std::string_view bytes, const Layout& layout, Config& c);
+// The length of the segment of instance `instance` at the front of `bytes`, found without
+// decoding it (scalar values are skipped as varints); size_t(-1) when the bytes are not a
+// segment.
+std::size_t skipStack(std::string_view bytes, const Layout& layout, int instance);
 
 }  // namespace rc::semantics

@@ -39,6 +39,10 @@ struct SystemOptions {
   // are the intermediate states themselves (`is reachable` and `clock … is initialised` build
   // their systems without it, and so do explore, animate and conform, which show states).
   bool chaseLocalSteps = false;
+  // Memoise each machine instance's moves by its own configuration (semantics/local_moves.h)
+  // where they depend on nothing else: the same transitions, computed once per configuration
+  // of an instance instead of once per state. Off only to compare (`--no-move-cache`).
+  bool cacheLocalMoves = true;
 };
 
 // The configuration of one machine (or operation frame) in a state, for counter-examples,
@@ -87,6 +91,10 @@ class RoboChartSystem : public check::TransitionSystem {
   // The visible inputs (`pkg::Mod::odometer.in`) that successors since the last call did not
   // include because no replayed event gave their value (concrete domain); then forgets them.
   virtual std::vector<std::string> takeSkippedInputs() = 0;
+
+  // Are successors assembled from memoised moves (SystemOptions::cacheLocalMoves)? False when
+  // the system does not qualify, or a state showed it does not (the interpreter then does all).
+  virtual bool cachesLocalMoves() const { return false; }
 
   // The element this system is the semantics of, and its RoboTool name (`pkg::Stm`).
   virtual const ast::Decl& element() const = 0;

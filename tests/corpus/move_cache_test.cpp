@@ -1,0 +1,102 @@
+// The memoised local moves (semantics/local_moves.h) against the interpreter, on every
+// controller and module of the corpus and the examples, timed and untimed, with and without
+// the chase: both systems are searched breadth-first in lockstep and must give, state by
+// state, the same transitions (label and target bytes) in the same order. Any difference
+// would change state counts, counter-examples or verdicts.
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+#include "corpus/corpus_files.h"
+#include "sema/driver.h"
+#include "semantics/instantiation.h"
+#include "semantics/system.h"
+
+namespace fs = std::filesystem;
+using namespace rc;
+
+namespace {
+
+using Successors = std::vector<std::pair<check::Label, std::string>>;
+
+Successors successorsOf(check::TransitionSystem& ts, std::string_view state) {
+  Successors out;
+  ts.forEachSuccessor(state, [&](check::Label l, std::string_view s) { out.emplace_back(l, std::string(s)); });
+  return out;
+}
+
+// Searches both systems from their initial states, up to `limit` states; returns a message
+// naming the first difference, or "".
+std::string compare(check::TransitionSystem& cached, check::TransitionSystem& plain, std::size_t limit) {
+  std::string a, b;
+  cached.initialState(a);
+  plain.initialState(b);
+  if (a != b) return "the initial states differ";
+  std::unordered_set<std::string> seen{a};
+  std::deque<std::string> queue{a};
+  while (!queue.empty() && seen.size() < limit) {
+    std::string state = std::move(queue.front());
+    queue.pop_front();
+    Successors x = successorsOf(cached, state);
+    Successors y = successorsOf(plain, state);
+    if (x != y)
+      return "state " + std::to_string(seen.size()) + ": " + std::to_string(x.size()) + " transitions with the cache, " +
+             std::to_string(y.size()) + " without, or different ones";
+    for (auto& [label, next] : x)
+      if (seen.insert(next).second) queue.push_back(std::move(next));
+  }
+  return "";
+}
+
+// Folders of the corpus and the examples that hold models.
+std::vector<fs::path> modelFolders() {
+  std::set<fs::path> out;
+  for (const auto& f : rc::testing::corpusFiles({".rct"})) out.insert(f.parent_path());
+  for (const auto& e : fs::directory_iterator(fs::path(RC_SOURCE_DIR) / "examples"))
+    if (e.is_directory()) out.insert(e.path());
+  return {out.begin(), out.end()};
+}
+
+}  // namespace
+
+TEST(MoveCache, GivesTheInterpretersTransitionsOnEveryCorpusController) {
+  if (!rc::testing::haveCorpus()) GTEST_SKIP() << "corpus not found at " << rc::testing::corpusDir();
+  std::size_t systems = 0, cachedSystems = 0;
+  for (const auto& folder : modelFolders()) {
+    auto project = sema::checkPaths({folder.string()});
+    if (project->diags.hasErrors()) continue;
+    for (const auto& [decl, name] : project->model.qualifiedName) {
+      if (!ast::as<ast::ControllerDecl>(decl) && !ast::as<ast::ModuleDecl>(decl)) continue;
+      for (bool timed : {false, true}) {
+        semantics::InstantiationRequest request;
+        request.timed = timed;
+        request.roots = {folder.string()};
+        auto inst = semantics::instantiate(project->model, request, project->diags);
+        if (!inst) continue;
+        for (bool chase : {false, true}) {
+          SCOPED_TRACE(folder.string() + " " + name + (timed ? " timed" : " untimed") + (chase ? " chased" : ""));
+          semantics::SystemOptions options;
+          options.timed = timed;
+          options.chaseLocalSteps = chase;
+          auto cached = semantics::buildSystem(project->model, *decl, *inst, options, project->diags);
+          options.cacheLocalMoves = false;
+          auto plain = semantics::buildSystem(project->model, *decl, *inst, options, project->diags);
+          if (!cached || !plain) continue;
+          ++systems;
+          EXPECT_EQ(compare(*cached, *plain, 1000), "");
+          if (cached->cachesLocalMoves()) ++cachedSystems;
+        }
+      }
+    }
+  }
+  // The comparison means something only if many systems take the cached path.
+  EXPECT_GT(systems, 100u);
+  EXPECT_GT(cachedSystems, 40u) << "of " << systems;
+  std::cout << cachedSystems << " of " << systems << " systems used the move cache\n";
+}
