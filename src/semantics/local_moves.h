@@ -1,4 +1,5 @@
-// Memoised moves of machine instances that depend on nothing but their own state.
+// Memoised moves of machine instances, keyed by what they depend on: their own configuration,
+// and the tail of the state (shared variables) for instances that use shared variables.
 //
 // In a system of several machine instances, most global states differ from others seen before
 // in one instance only, and each instance has few configurations of its own: a controller of 7
@@ -30,6 +31,10 @@ struct LocalEntry {
     // The segment after the move, chased as the successor would be (System::chase), so that
     // a successor is the state's other segments with this one in its place.
     std::string next;
+    // The tail after the move (shared variables, copies), when the move changed it; only
+    // instances that use shared variables change it, and their entries are keyed by the tail.
+    bool changesTail = false;
+    std::string tail;
   };
   std::string canonical;      // the segment as encodeStack writes it (successors copy this)
   std::vector<Move> moves;    // in the interpreter's order
@@ -42,6 +47,7 @@ struct LocalEntry {
   std::optional<std::string> chased;
   enum class Tock : std::uint8_t { Unknown, No, Yes } tock = Tock::Unknown;
   std::string afterTock;
+  std::string afterTockTail;  // empty: `tock` left the tail as it was
 };
 
 // One instance's table: segment bytes → entry. Entries never move once made (a deque), so a

@@ -242,14 +242,22 @@ class System final : public RoboChartSystem {
   LocalEntry* localEntry(std::string_view state, int instance);
   void decodeCurrent(std::string_view state);
   const std::string& chasedSegment(std::string_view state, int instance);
+  void mergeTail(Config& into, const Config& from, int instance) const;
+  const std::string& mergedTail(std::span<const std::pair<int, const std::string*>> changes);
   bool cacheMoves_ = false;
+  std::vector<bool> keyedByTail_;               // per instance: uses shared variables
+  std::string key_;                             // segment + tail, for those
+  std::uint64_t cachedStates_ = 0;
+  Config mergedTail_, fromTail_;                // scratch tails
+  std::string mergedTailBytes_;
+  std::vector<std::pair<int, const std::string*>> changes_;
   std::vector<LocalMoveTable> tables_;          // per instance
   std::vector<LocalEntry*> entries_;            // this state's, per instance
   std::vector<std::string_view> segments_;      // this state's segments, as stored
   std::vector<std::size_t> cachedEnds_;         // per instance: the end of its canonical segment in cachedBase_
   std::string cachedBase_;                      // the canonical segments of this state
   Config tail_;                                 // this state's tail, decoded
-  std::string canonicalTail_, changedTail_, checkTail_;
+  std::string canonicalTail_, changedTail_;
   bool currentDecoded_ = false;                 // current_ holds this state
   std::vector<std::size_t> decodedEnds_;
   std::vector<const std::string*> chosen_;      // per instance: the segment of a successor
