@@ -5,7 +5,8 @@
 #     skipped with a message when spin (or gcc) is missing;
 #   - `robochart verify` on the RoboChart twin `../shared/perf/counters.rct.sh N K` with
 #     `counters.assertions` ("Counters is deadlock-free") and `--set core_nat={0..K}`, with
-#     --threads 1 and 2 when the binary has that option, and once with --no-reduction;
+#     --threads 1 and 2 when the binary has that option, once with --no-reduction and once with
+#     --no-move-cache (the interpreter on every state);
 #   - raw exploration: `robochart explore` of the same family (every reachable state, no
 #     check), with `--no-reduction` when the binary has that option, at 1 and 2 threads.
 # Per row: states, seconds (SPIN: pan's "elapsed time"; robochart: the search time it reports),
@@ -90,14 +91,19 @@ def verify_rows():
     shutil.copy(os.path.join(perf, "counters.assertions"), d)
     thread_counts = [1, 2] if help_has("verify", "--threads") else [None]
     # The same question without the chase of local internal steps, where the binary has it.
-    variants = [(t, False) for t in thread_counts]
+    # And without the memoised machine moves (the interpreter on every state), where it has that.
+    variants = [(t, False, False) for t in thread_counts]
     if help_has("verify", "--no-reduction"):
-        variants.append((thread_counts[0], True))
+        variants.append((thread_counts[0], True, False))
+    if help_has("verify", "--no-move-cache"):
+        variants.append((thread_counts[0], False, True))
     out_rows = []
-    for t, unreduced in variants:
+    for t, unreduced, uncached in variants:
         cmd = [bin, "verify", d, "--set", f"core_nat={{0..{k}}}", "--format", "json"]
         if unreduced:
             cmd += ["--no-reduction"]
+        if uncached:
+            cmd += ["--no-move-cache"]
         if t is not None:
             cmd += ["--threads", str(t)]
         status, out, err, rss = run(cmd)
@@ -112,7 +118,10 @@ def verify_rows():
             label += f", --threads {t}"
         if unreduced:
             label += ", --no-reduction"
-        out_rows.append(dict(name=label, states=a["states"], seconds=a["seconds"], threads=t or 1, rss=rss))
+        if uncached:
+            label += ", --no-move-cache"
+        out_rows.append(dict(name=label, states=a["states"], seconds=a["seconds"], threads=t or 1, rss=rss,
+                             plain=not unreduced and not uncached))
     return out_rows
 
 
@@ -196,7 +205,12 @@ if spin and verify:
     best = min(verify, key=lambda r: r["seconds"])
     s = spin["seconds"] / best["seconds"]
     print(f"  counters {n} {k} deadlock freedom: robochart {s:.2f}x SPIN's speed (aim >= 5x: {s / 5:.2f}x the aim)")
-speedup(verify, "verify")
+speedup([r for r in verify if r.get("plain")], "verify")
+cached = [r for r in verify if r.get("plain") and r["threads"] == 1]
+uncached = [r for r in verify if "--no-move-cache" in r["name"]]
+if cached and uncached and cached[0]["seconds"] > 0:
+    print(f"  memoised machine moves: {uncached[0]['seconds'] / cached[0]['seconds']:.2f}x faster than the interpreter "
+          f"on every state")
 if raw:
     one = raw[0]
     print(f"  raw exploration: {one['rate'] / 1e6:.2f} M states/s per core (aim >= 4 M: {one['rate'] / 4e6:.2f}x the aim), "

@@ -29,6 +29,7 @@ struct ExploreOptions {
   unsigned threads = 0;  // 0: one per core
   std::size_t minParallelBatch = 0;  // 0: the library's default (hidden option, for tests)
   bool noWarnings = false;
+  bool noMoveCache = false;
 };
 
 int fail(const std::string& message, int status) {
@@ -50,6 +51,7 @@ int runExplore(const ExploreOptions& opt) {
   BuildRequest request;
   request.element = target;
   request.timed = opt.timed;
+  request.cacheLocalMoves = !opt.noMoveCache;
   request.sets = *sets;
   request.roots = rootFolders(projectPaths);
   BuiltSystem built = buildElementSystem(*project, request);
@@ -117,6 +119,8 @@ void addExploreCommand(CLI::App& app, Action& run) {
   cmd->add_option("--min-parallel-batch", opt->minParallelBatch)->group("");  // tests
   cmd->add_option("--max-dot-states", opt->maxDotStates, "the largest system --dot draws (default 2000)");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
+  cmd->add_flag("--no-move-cache", opt->noMoveCache,
+                "compute every state's successors with the interpreter (no memoised machine moves; to compare)");
   cmd->callback([opt, &run] { run = [opt] { return runExplore(*opt); }; });
 }
 

@@ -35,6 +35,7 @@ struct VerifyOptions {
   bool noWarnings = false;
   bool allowEmpty = false;
   bool noReduction = false;
+  bool noMoveCache = false;
   std::vector<std::string> only;
 };
 
@@ -123,6 +124,7 @@ int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
   settings.maxStates = opt.maxStates;
   settings.maxMemoryBytes = maxMemory;
   settings.reduce = !opt.noReduction;
+  settings.cacheMoves = !opt.noMoveCache;
   settings.threads = opt.threads;
   settings.minParallelBatch = opt.minParallelBatch;
   settings.cancel = &installInterruptFlag();
@@ -227,6 +229,8 @@ void addVerifyCommand(CLI::App& app, Action& run) {
   cmd->add_option("--min-parallel-batch", opt->minParallelBatch)->group("");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print warnings");
   cmd->add_flag("--no-reduction", opt->noReduction, "explore every state: no chasing of local internal steps");
+  cmd->add_flag("--no-move-cache", opt->noMoveCache,
+                "compute every state's successors with the interpreter (no memoised machine moves; to compare)");
   cmd->add_option("--only", opt->only, "check only the assertions with these names");
   cmd->add_flag("--allow-empty", opt->allowEmpty, "a project without assertions succeeds (else exit 2)");
   cmd->callback([opt, &run] { run = [opt] { return runVerify(*opt); }; });

@@ -106,6 +106,7 @@ BuiltSystem buildElementSystem(const sema::Project& project, const BuildRequest&
   options.visibleStates = request.visibleStates;
   options.replay = request.replay;
   options.chaseLocalSteps = request.chaseLocalSteps;
+  options.cacheLocalMoves = request.cacheLocalMoves;
   DiagnosticEngine buildDiags;
   built.system = semantics::buildSystem(project.model, *request.element, *built.instantiation, options, buildDiags);
   collect(project.sources, buildDiags, built);

@@ -27,6 +27,7 @@ struct BuildRequest {
   bool visibleStates = false;  // VS_O__: `…::S::entered` events visible
   bool replay = false;         // SystemOptions::replay (conform)
   bool chaseLocalSteps = false;  // SystemOptions::chaseLocalSteps (verify, unless --no-reduction)
+  bool cacheLocalMoves = true;   // SystemOptions::cacheLocalMoves (off with --no-move-cache)
 };
 
 struct BuiltSystem {

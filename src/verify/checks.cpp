@@ -88,6 +88,7 @@ class SemanticsRun {
     request.sets = settings_.sets;
     request.roots = settings_.roots;
     request.observedClock = plan_.clock;
+    request.cacheLocalMoves = settings_.cacheMoves;
     // Reachability asks about states themselves, which a chase may step over.
     request.chaseLocalSteps = settings_.reduce && plan_.assertion->assertionKind != AssertionKind::Reachable &&
                               plan_.assertion->assertionKind != AssertionKind::ClockInitialised;

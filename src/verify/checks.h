@@ -21,6 +21,8 @@ struct VerifySettings {
   std::size_t maxMemoryBytes = 0;
   // Reductions that keep verdicts (SystemOptions::chaseLocalSteps); off with --no-reduction.
   bool reduce = true;
+  // Memoised local moves (SystemOptions::cacheLocalMoves); off with --no-move-cache, to compare.
+  bool cacheMoves = true;
   unsigned threads = 1;  // check::CheckOptions::threads (0: one per core)
   std::size_t minParallelBatch = 0;  // check::CheckOptions::minParallelBatch; 0: its default
   const std::atomic<bool>* cancel = nullptr;

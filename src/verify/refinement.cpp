@@ -67,6 +67,7 @@ class ProcessRun {
     base_.sets = settings.sets;
     base_.roots = settings.roots;
     base_.chaseLocalSteps = settings.reduce;
+    base_.cacheLocalMoves = settings.cacheMoves;
   }
 
   SemanticsResult run() {
