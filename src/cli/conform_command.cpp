@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -19,7 +18,8 @@
 #include "verify/target.h"
 #include "semantics/value.h"
 #include "sema/suggest.h"
-#include "semantics/replay.h"
+#include "semantics/replay_file.h"
+#include "semantics/trace_file.h"
 #include "syntax/diagnostics.h"
 
 namespace rc::cli {
@@ -30,7 +30,7 @@ struct ConformOptions {
   std::vector<std::string> paths;
   std::string target;
   std::string traceFile;
-  std::string types = "native";
+  std::string types;  // empty: the trace header's, else native
   std::vector<std::string> sets;
   std::string format = "text";
   bool noWarnings = false;
@@ -45,74 +45,74 @@ int fail(const std::string& message, int status) {
   return status;
 }
 
-struct TraceLine {
-  std::string event;
-  std::size_t line = 0;
-};
-
-// The events of a trace file: one per line, surrounding blanks ignored, empty lines skipped.
-bool readTrace(const std::string& path, std::vector<TraceLine>& out, std::string& error) {
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
-    // A device or a pipe (/dev/zero) could be read for ever.
-    error = path + ": is not a regular file (a folder, device or pipe); give a trace file";
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": cannot read the trace file";
-    return false;
-  }
-  std::string text;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
-    auto begin = text.find_first_not_of(" \t\r");
-    if (begin == std::string::npos) continue;
-    auto end = text.find_last_not_of(" \t\r");
-    std::string event = text.substr(begin, end - begin + 1);
-    // Values spell spaces inside brackets (`receive.in.(0, 1)`, `s.in.<1.5, 2>`); only a space
-    // outside them separates two events.
-    if (event.find('\t') != std::string::npos || semantics::splitOutsideBrackets(event, ' ').size() > 1) {
-      error = fmt::format("{}:{}:{}: one event per line, but this line holds '{}'", path, line, begin + 1, event);
-      return false;
+// Header constants that the replay instantiates differently (the model or its instantiations
+// changed since the run, or the command line sets them): a warning each, since such a
+// difference, not the code, may be why a trace does not conform.
+void warnChangedConstants(const semantics::TraceHeader& header, const sema::Model& model,
+                          const semantics::Instantiation& values) {
+  for (const auto& [name, recorded] : header.constants)
+    for (const auto& [decl, qualified] : model.qualifiedName) {
+      if (qualified != name || !decl || decl->kind != ast::ItemKind::Var) continue;
+      const std::string now = semantics::toEventString(values.constant(decl), model);
+      if (now != recorded)
+        fmt::print(stderr, "robochart conform: warning: the trace was recorded with {} = {}; it is replayed with {}\n",
+                   terminalSafe(name), terminalSafe(recorded), terminalSafe(now));
+      break;
     }
-    out.push_back({std::move(event), line});
-  }
-  return true;
 }
 
 int runConform(const ConformOptions& opt) {
   gJson = opt.format == "json";
   installInterruptFlag();  // before the project and the trace are read
-  if (opt.types != "native" && opt.types != "exact")
+  if (!opt.types.empty() && opt.types != "native" && opt.types != "exact")
     return fail("--types must be 'native' or 'exact', not '" + opt.types + "'", kExitUsage);
   if (opt.format != "text" && opt.format != "json")
     return fail("--format must be 'text' or 'json', not '" + opt.format + "'", kExitUsage);
   if (opt.maxStates == 0) return fail("--max-states must be at least 1", kExitUsage);
   std::string error;
-  auto sets = parseSetPairs(opt.sets, error);
-  if (!sets) return fail(error, kExitUsage);
-  std::vector<TraceLine> trace;
-  if (!readTrace(opt.traceFile, trace, error)) return fail(error, kExitUsage);
+  auto cliSets = parseSetPairs(opt.sets, error);
+  if (!cliSets) return fail(error, kExitUsage);
+  // The trace is read as a stream; opening it reads its header and its first event, so a file
+  // that is no trace is refused before the model is built.
+  semantics::TraceReader trace;
+  if (!trace.open(opt.traceFile)) return fail(trace.error(), kExitUsage);
+  const semantics::TraceHeader& header = trace.header();
+  // What the header says of the run, unless the command line says otherwise.
+  std::vector<std::string> paths = opt.paths;
+  if (paths.empty())
+    for (const std::string& project : header.projects)  // a relative one: beside the trace
+      paths.push_back(std::filesystem::path(project).is_absolute()
+                          ? project
+                          : (std::filesystem::path(opt.traceFile).parent_path() / project).lexically_normal().string());
+  if (paths.empty())
+    return fail("give the model's files or folders: the trace's header names no project", kExitUsage);
+  const std::string targetName = opt.target.empty() ? header.module : opt.target;
+  if (targetName.empty()) return fail("give --target: the trace's header names no module", kExitUsage);
+  std::string types = !opt.types.empty() ? opt.types : header.types.empty() ? "native" : header.types;
+  if (types != "native" && types != "exact")
+    return fail(opt.traceFile + ": the header's types must be 'native' or 'exact', not '" + types + "'", kExitUsage);
+  std::vector<std::pair<std::string, std::string>> sets = header.sets;
+  sets.insert(sets.end(), cliSets->begin(), cliSets->end());
+
   std::vector<std::string> projectPaths;
-  auto project = loadProjectForChecking(opt.paths, opt.format == "json", opt.noWarnings, nullptr, opt.target, &projectPaths);
+  auto project = loadProjectForChecking(paths, opt.format == "json", opt.noWarnings, nullptr, targetName, &projectPaths);
   if (!project) return kExitUsage;
-  const ast::Decl* target = resolveTarget(project->model, opt.target, error);
+  const ast::Decl* target = resolveTarget(project->model, targetName, error);
   if (!target) return fail(error, kExitUsage);
 
   BuildRequest request;
   request.element = target;
   request.timed = true;  // recorded traces count cycles with tock
   request.replay = true;
-  request.sets = *sets;
+  request.sets = sets;
   request.roots = rootFolders(projectPaths);
-  request.domain = opt.types == "exact" ? semantics::DomainKind::Finite : semantics::DomainKind::Concrete;
+  request.domain = types == "exact" ? semantics::DomainKind::Finite : semantics::DomainKind::Concrete;
   BuiltSystem built = buildElementSystem(*project, request);
   if (!opt.noWarnings)
     for (const auto& w : built.warnings) fmt::print(stderr, "{}\n", w);
   if (!built.system) return fail(built.error, kExitModelErrors);
+  if (built.instantiation) warnChangedConstants(header, project->model, *built.instantiation);
 
-  std::vector<std::string> events;
-  for (const auto& t : trace) events.push_back(t.event);
   // A τ-closure can take long on a large model: progress on a terminal, Ctrl-C stops cleanly.
   semantics::ReplayOptions replayOptions;
   replayOptions.maxStates = opt.maxStates;
@@ -126,20 +126,26 @@ int runConform(const ConformOptions& opt) {
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     progress.update(stats);
   };
-  semantics::ReplayResult r = semantics::replayTrace(*built.system, events, replayOptions);
+  // Event by event as the file is read: memory holds the states the model can be in, never the
+  // trace. The replay stops at the first event not allowed, without reading further.
+  semantics::FileReplay replayed = semantics::replayTraceFile(*built.system, trace, replayOptions);
   progress.end();
+  if (!replayed.readError.empty()) return fail(replayed.readError, kExitUsage);
+  const semantics::ReplayResult& r = replayed.result;
+  const std::size_t events = replayed.events;
+  const semantics::TraceEvent& bad = replayed.rejected;
   if (!r.error.empty()) return fail("cannot decide: " + r.error, kExitModelErrors);
-  const std::string values = opt.types == "exact" ? "bounded types" : "concrete values";
+  const std::string values = types == "exact" ? "bounded types" : "concrete values";
 
   if (opt.format == "json") {
     nlohmann::ordered_json j;
     j["target"] = built.system->elementName();
-    j["types"] = opt.types;
-    j["events"] = trace.size();
+    j["types"] = types;
+    j["events"] = events;
     j["conforms"] = r.conforms;
     j["accepted"] = r.accepted;
     if (!r.conforms) {
-      j["rejected"] = {{"event", r.rejected}, {"line", trace[r.accepted].line}};
+      j["rejected"] = {{"event", r.rejected}, {"line", bad.line}};
       j["allowed"] = r.allowed;
       j["allowedInputs"] = r.allowedInputs;
       j["configuration"] = configurationJson(r.configuration);
@@ -148,11 +154,10 @@ int runConform(const ConformOptions& opt) {
     return r.conforms ? kExitOk : kExitModelErrors;
   }
   if (r.conforms) {
-    fmt::print("conforms: the {} events of {} are a trace of {} (timed semantics, {})\n", trace.size(),
+    fmt::print("conforms: the {} events of {} are a trace of {} (timed semantics, {})\n", events,
                opt.traceFile, built.system->elementName(), values);
     return kExitOk;
   }
-  const TraceLine& bad = trace[r.accepted];
   // An event no channel of the model has is most likely a typo or the wrong element's prefix.
   const std::string channel = bad.event.substr(0, bad.event.find('.', bad.event.rfind("::") == std::string::npos
                                                                           ? 0
@@ -202,11 +207,12 @@ int runConform(const ConformOptions& opt) {
 void addConformCommand(CLI::App& app, Action& run) {
   auto opt = std::make_shared<ConformOptions>();
   CLI::App* cmd = app.add_subcommand("conform", "Check that a recorded trace is a behaviour of the model");
-  cmd->add_option("paths", opt->paths, "model files and folders")->required();
-  cmd->add_option("--target", opt->target, "the module, controller, state machine or operation")->required();
+  cmd->add_option("paths", opt->paths, "model files and folders (default: the trace header's project)");
+  cmd->add_option("--target", opt->target,
+                  "the module, controller, state machine or operation (default: the trace header's module)");
   cmd->add_option("--trace", opt->traceFile, "the trace file: one event per line, tock once per cycle")->required();
   cmd->add_option("--types", opt->types,
-                  "native (default): replay with unbounded integers and doubles; exact: against the finite "
+                  "native (default, or the trace header's): replay with unbounded integers and doubles; exact: against the finite "
                   "system of the checker's bounded types");
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a constant (Stm::c=2) or, with --types exact, a type bound");
   cmd->add_option("--format", opt->format, "text (default) or json");

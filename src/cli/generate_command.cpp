@@ -48,6 +48,8 @@ int runGenerate(const GenerateCommandOptions& opt) {
   options.sets = *sets;
   options.seqCapacity = opt.seqCapacity;
   options.roots = rootFolders(projectPaths);
+  for (const auto& path : projectPaths)  // the trace header names the project (conform reads it)
+    options.projectPaths.push_back(std::filesystem::absolute(path).lexically_normal().string());
   if (!opt.platform.empty()) options.platformDir = std::filesystem::absolute(opt.platform).lexically_normal().string();
   codegen::GeneratedProject generated;
   DiagnosticEngine diags;

@@ -27,6 +27,9 @@ struct GenerateOptions {
   std::vector<std::pair<std::string, std::string>> sets;
   // Project folders searched for instantiations.csp.
   std::vector<std::string> roots;
+  // The project's files and folders as the trace header names them (absolute paths), so that
+  // `robochart conform` finds the model from the trace alone; empty: the header names none.
+  std::vector<std::string> projectPaths;
   // Where the user's platform code lives; empty: `platform/` inside the project. A path
   // relative to the output folder or absolute.
   std::string platformDir;

@@ -33,6 +33,11 @@ std::string constantValue(DefScope& s, const Decl* decl, SourceRange range) {
   auto alias = s.structure.constantAliases.find(decl);
   const Decl* source = alias == s.structure.constantAliases.end() ? decl : alias->second;
   semantics::Value v = s.values.constant(source, s.instanceReference);
+  if (s.constantsRead) {
+    auto qualified = s.model.qualifiedName.find(source);
+    if (qualified != s.model.qualifiedName.end())
+      (*s.constantsRead)[qualified->second] = semantics::toEventString(v, s.model);
+  }
   std::string text = valueLiteral(s.model, v, s.model.typeOf(*decl), s.exact);
   if (text.empty()) return unsupported(s, range, "the value of constant '" + decl->name.text + "'");
   return text;

@@ -3,6 +3,7 @@
 // constants their values, `since(C)` / `sinceEntry(S)` the runtime's clock reads.
 #pragma once
 
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -48,6 +49,9 @@ struct DefScope {
   bool allowPredicateSet = false;  // the expression being written may be a `{x : T | P}`
   int exprDepth = 0;                    // nesting of emitExpr
   const sema::Type* topType = nullptr;  // the type of the outermost expression being written
+  // The constants the code reads, by qualified name, with their values as an event spells them:
+  // the trace header records them (semantics/trace_file.h). Null: not recorded.
+  std::map<std::string, std::string>* constantsRead = nullptr;
   int freshNames = 0;         // for the C++ names of binders
   const sema::Type* expected = nullptr;  // the type a literal (`{}`, `<>`) is wanted in
 };

@@ -13,6 +13,7 @@
 #include "semantics/instantiation.h"
 #include "semantics/serialised_calls.h"
 #include "semantics/system_build.h"
+#include "semantics/trace_file.h"
 
 namespace rc::codegen {
 
@@ -153,13 +154,21 @@ bool generateModule(const sema::Model& model, const ast::Decl& module, const Gen
       }
   }
   ModulePlan plan{model, *structure, exact ? *finiteInst : *concreteInst, diags, structure->elementName,
-                  identifier(module.name.text), {}, {}, {}, {}, true, exact, &finiteInst->domain(), {}};
+                  identifier(module.name.text), {}, {}, {}, {}, true, exact, &finiteInst->domain(), {}, {}, {}};
   setDataCapacities(options.seqCapacity, &finiteInst->domain(), exact);
   planChannels(plan);
   if (!checkNoRecursion(plan)) return false;
 
   // Machines first: writing them decides which channels the platform must serve.
   std::string machines = machinesHeader(plan);
+  // The header of the program's traces: the run as conform needs it to replay the trace.
+  semantics::TraceHeader header;
+  header.projects = options.projectPaths;
+  header.module = plan.prefix;
+  header.types = exact ? "exact" : "native";
+  header.sets = options.sets;
+  header.constants.assign(plan.constantsRead.begin(), plan.constantsRead.end());
+  plan.traceHeader = semantics::traceHeaderLines(header);
   out.programName = plan.programName;
   out.files.clear();
   auto add = [&](std::string path, std::string text, bool once = false) {

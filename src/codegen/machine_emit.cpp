@@ -45,6 +45,7 @@ class DefEmitter {
         callers_(&callers) {
     auto it = callers.find(defIndex);
     if (it != callers.end() && it->second.size() == 1) uniqueCaller_ = *it->second.begin();
+    scope_.constantsRead = &plan.constantsRead;
   }
 
   // The nearest callers of `def` while each level has exactly one.

@@ -401,6 +401,10 @@ std::string emitMain(ModulePlan& plan) {
   out += "// The control loop of module " + plan.prefix + ": Sense → Execute → Actuate, then tock.\n";
   out += "#include <cstdio>\n\n#include \"module.h\"\n#include \"robochart/cycle.h\"\n#include \"robochart/script.h\"\n"
          "#include \"scripted_platform.h\"\n\n";
+  out += "// The first lines of every trace: the run as `robochart conform` replays it.\n";
+  out += "static const char* const kTraceHeader[] = {\n";
+  for (const std::string& line : plan.traceHeader) out += "    " + stringLiteral(line) + ",\n";
+  out += "};\n\n";
   out += R"(int main(int argc, char** argv) {
   robochart::RunOptions options;
   bool exitNow = false;
@@ -413,6 +417,8 @@ std::string emitMain(ModulePlan& plan) {
     std::fprintf(stderr, "%s: cannot write the trace file %s\n", argv[0], options.trace);
     return 2;
   }
+  // What conform needs to replay the trace: the project, the module, the constants.
+  for (const char* line : kTraceHeader) trace.comment(line);
   robochart::ScriptReader script;
   static ScriptedPlatform scripted(script);
   RoboticPlatform* platform = &userPlatform();

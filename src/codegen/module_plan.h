@@ -44,6 +44,11 @@ struct ModulePlan {
   const semantics::ValueDomain* bounds = nullptr;  // the finite types (exact mode)
   // Synchronous connections, numbered: {(instance, event), (peer, event)}, smaller end first.
   std::map<std::pair<std::pair<int, std::string>, std::pair<int, std::string>>, int> syncIds;
+  // The constants the generated code reads, by qualified name, with their values (as events
+  // spell them): the trace header lists them.
+  std::map<std::string, std::string> constantsRead;
+  // The lines every trace the program records starts with (semantics/trace_file.h).
+  std::vector<std::string> traceHeader;
 };
 
 // The C++ class of definition `def` as run by instance `instance`.

@@ -124,6 +124,12 @@ class TraceRecorder {
     std::fputc('\n', file_);
   }
   void record(const EventText& e) { record(e.str()); }
+  // A header line (`# …`): not an event, so not counted.
+  void comment(const char* line) {
+    if (!file_) return;
+    std::fputs(line, file_);
+    std::fputc('\n', file_);
+  }
   // Generated code builds an event's text only when it is recorded.
   bool recording() const { return file_ != nullptr; }
   std::uint64_t events() const { return events_; }

@@ -46,32 +46,58 @@ bool isTick(const std::string& e) { return e == "tick" || e == "✓"; }
 
 }  // namespace
 
-ReplayResult replayTrace(RoboChartSystem& system, const std::vector<std::string>& trace, const ReplayOptions& options) {
-  ReplayResult result;
-  StateSet current;
+TraceReplay::TraceReplay(RoboChartSystem& system, const ReplayOptions& options) : system_(system), options_(options) {}
+
+bool TraceReplay::start() {
   std::string initial;
-  system.initialState(initial);
-  current.insert(initial);
-  if (!closeUnderTau(system, current, options, 0, result.error)) return result;
-  for (const std::string& recorded : trace) {
-    if (system.runtimeError()) break;
-    StateSet next;
-    const std::string event = system.canonicalEvent(recorded);
-    system.setReplayEvent(event);
-    for (const std::string& s : current)
-      system.forEachSuccessor(s, [&](check::Label label, std::string_view target) {
-        if (label == check::kTau) return;
-        const bool match = label == check::kTick ? isTick(event) : system.eventName(label) == event;
-        if (match) next.emplace(target);
-      });
-    if (next.empty()) {
-      result.rejected = recorded;
-      break;
-    }
-    current = std::move(next);
-    if (!closeUnderTau(system, current, options, result.accepted + 1, result.error)) return result;
-    ++result.accepted;
+  system_.initialState(initial);
+  current_.insert(initial);
+  stopped_ = !closeUnderTau(system_, current_, options_, 0, result_.error);
+  return !stopped_;
+}
+
+bool TraceReplay::step(const std::string& recorded) {
+  if (stopped_) return false;
+  if (system_.runtimeError()) {
+    stopped_ = true;
+    return false;
   }
+  StateSet next;
+  const std::string event = system_.canonicalEvent(recorded);
+  system_.setReplayEvent(event);
+  for (const std::string& s : current_)
+    system_.forEachSuccessor(s, [&](check::Label label, std::string_view target) {
+      if (label == check::kTau) return;
+      const bool match = label == check::kTick ? isTick(event) : system_.eventName(label) == event;
+      if (match) next.emplace(target);
+    });
+  if (next.empty()) {
+    result_.rejected = recorded;
+    stopped_ = true;
+    return false;
+  }
+  current_ = std::move(next);
+  if (!closeUnderTau(system_, current_, options_, result_.accepted + 1, result_.error)) {
+    stopped_ = true;
+    return false;
+  }
+  ++result_.accepted;
+  return true;
+}
+
+ReplayResult replayTrace(RoboChartSystem& system, const std::vector<std::string>& trace, const ReplayOptions& options) {
+  TraceReplay replay(system, options);
+  if (replay.start())
+    for (const std::string& recorded : trace)
+      if (!replay.step(recorded)) break;
+  return replay.finish();
+}
+
+ReplayResult TraceReplay::finish() {
+  ReplayResult result = result_;
+  if (!result.error.empty()) return result;
+  RoboChartSystem& system = system_;
+  const StateSet& current = current_;
   if (const auto& runtime = system.runtimeError()) {
     result.error = *runtime;
     return result;

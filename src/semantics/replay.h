@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "semantics/system.h"
@@ -37,6 +38,28 @@ struct ReplayResult {
   std::vector<MachineConfiguration> configuration;
   std::size_t statesAtEnd = 0;      // how many states the system can be in there
   std::string error;                // replay could not decide (an evaluation error, the bound)
+};
+
+// The replay one event at a time, for traces read as a stream (TraceReader): what it keeps is
+// the set of states the system can be in, whatever the length of the trace.
+class TraceReplay {
+ public:
+  TraceReplay(RoboChartSystem& system, const ReplayOptions& options = {});
+  // The initial state and its τ-closure; false when that already fails (result().error).
+  bool start();
+  // One recorded event; false when the replay stops there (the event is not allowed, or an
+  // error): then finish() says why. Events after a false step are not looked at.
+  bool step(const std::string& recorded);
+  // The verdict after the events given so far (what is allowed there, one configuration).
+  ReplayResult finish();
+  std::size_t accepted() const { return result_.accepted; }
+
+ private:
+  RoboChartSystem& system_;
+  ReplayOptions options_;
+  std::unordered_set<std::string> current_;
+  ReplayResult result_;
+  bool stopped_ = false;
 };
 
 // `trace` holds full event names (`pkg::Mod::e.in.1`, `tock`); ✓ may be written `tick`.

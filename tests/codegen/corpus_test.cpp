@@ -339,7 +339,7 @@ void checkCorpus(const std::string& name, int scripts, int cycles) {
       if (!replay) continue;
       ++moduleReplayed;
       if (status != 0) ++stopped;
-      std::vector<std::string> trace = lines(readText(tracePath));
+      std::vector<std::string> trace = traceEvents(readText(tracePath));
       // (a run may go on after a missed deadline and then stop at a fault: status 3)
       trace = beforeMissedDeadline(trace, readText(outputPath));
       moduleEvents += trace.size();

@@ -56,6 +56,14 @@ inline std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
+// A recorded trace's events: its lines without the header's comment lines (`# …`).
+inline std::vector<std::string> traceEvents(const std::string& text) {
+  std::vector<std::string> out;
+  for (std::string& line : lines(text))
+    if (line.empty() || line[0] != '#') out.push_back(std::move(line));
+  return out;
+}
+
 inline const ast::Decl* findModule(const sema::Model& model, const std::string& name) {
   for (const auto& f : model.files)
     for (const auto& item : f->items)
@@ -89,7 +97,7 @@ struct BuiltProject {
                     " " + options);
     r.status = s.status;
     r.messages = s.output;
-    r.trace = lines(readText(tracePath));
+    r.trace = traceEvents(readText(tracePath));
     return r;
   }
 };
