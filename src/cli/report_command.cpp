@@ -1,6 +1,7 @@
-// `robochart report PATH... -o DIR`: DIR/index.html, one page from model to verdicts — every
-// element's diagram, check's diagnostics, verify's table and counter-examples drawn on the
-// machine they run in, each module's generated code in summary (docs/report.md). Each PATH is a
+// `robochart report PATH... -o DIR [--scenario FILE]`: DIR/index.html, one page from model to
+// verdicts — every element's diagram, check's diagnostics, verify's table and counter-examples
+// drawn on the machine they run in, each module's generated code in summary, and with a scenario
+// the simulated run and whether its trace conforms (docs/report.md). Each PATH is a
 // project of its own (a section of the page), so a design and its earlier version sit side by side.
 #include <fmt/format.h>
 
@@ -11,10 +12,12 @@
 
 #include "cli/commands.h"
 #include "cli/report_html.h"
+#include "cli/report_simulation.h"
 #include "cli/verify_project.h"
 #include "codegen/codegen.h"
 #include "diagram/diagram.h"
 #include "sema/driver.h"
+#include "sim/scenario.h"
 #include "verify/assertions.h"
 #include "verify/checks.h"
 
@@ -29,6 +32,7 @@ struct ReportOptions {
   std::string output;
   std::vector<std::string> sets;
   std::uint64_t maxStates = 0;
+  std::string scenario;  // --scenario: also simulate, and show the run
 };
 
 int fail(const std::string& message, int status) {
@@ -80,7 +84,7 @@ std::vector<ReportCodeSummary> summariseCode(const sema::Project& project, const
 }
 
 ReportProject reportOne(const std::string& path, const ReportOptions& opt,
-                        const std::vector<std::pair<std::string, std::string>>& sets) {
+                        const std::vector<std::pair<std::string, std::string>>& sets, const std::string& simulationFolder) {
   ReportProject r;
   r.label = path;
   auto project = sema::checkPaths({path});
@@ -103,6 +107,7 @@ ReportProject reportOne(const std::string& path, const ReportOptions& opt,
   std::erase_if(r.verifyWarnings, [&](const std::string& w) { return !seen.insert(w).second; });
   r.verified = true;
   r.code = summariseCode(*project, settings.roots, sets);
+  if (!opt.scenario.empty()) r.simulation = simulateForReport(path, opt.scenario, sets, simulationFolder);
   return r;
 }
 
@@ -117,11 +122,22 @@ int runReport(const ReportOptions& opt) {
   if (ec || !fs::is_directory(opt.output))
     return fail(fmt::format("cannot write to the output folder '{}'{}", opt.output, ec ? ": " + ec.message() : ""), kExitUsage);
 
+  if (!opt.scenario.empty()) {  // a mistake in it is the user's, before any work
+    rc::sim::ScenarioLoad scenario = rc::sim::loadScenarioFile(opt.scenario);
+    for (const auto& e : scenario.errors) fmt::print(stderr, "{}\n", e.toString());
+    if (!scenario.scenario) return kExitUsage;
+  }
+
   std::vector<ReportProject> projects;
   bool modelErrors = false;
-  for (const auto& p : opt.paths) {
+  for (std::size_t i = 0; i < opt.paths.size(); ++i) {
+    const std::string& p = opt.paths[i];
     fmt::print(stderr, "report: {}\n", p);
-    projects.push_back(reportOne(p, opt, *sets));
+    // Each project's run in a folder of its own beside the page.
+    const fs::path folder = fs::absolute(fs::path(opt.output) /
+                                         (opt.paths.size() == 1 ? "simulation" : fmt::format("simulation-{}", i + 1)))
+                                .lexically_normal();
+    projects.push_back(reportOne(p, opt, *sets, folder.string()));
     modelErrors = modelErrors || projects.back().errors > 0;
   }
   const fs::path file = fs::path(opt.output) / "index.html";
@@ -143,6 +159,9 @@ void addReportCommand(CLI::App& app, Action& run) {
   cmd->add_option("-o,--output", opt->output, "folder for index.html (created if missing)")->required();
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a type bound or a constant, for verification and code");
   cmd->add_option("--max-states", opt->maxStates, "stop a check after this many states (verdict error)");
+  cmd->add_option("--scenario", opt->scenario,
+                  "also run each project's module on the simulated robot under this scenario (JSON, docs/simulate.md) "
+                  "and show the run: pictures, summary, whether its trace conforms");
   cmd->callback([opt, &run] { run = [opt] { return runReport(*opt); }; });
 }
 

@@ -205,6 +205,30 @@ std::string counterexamplesHtml(const ReportProject& p, std::size_t index) {
   return out;
 }
 
+// The scenario's run: does its trace conform, the summary, the two pictures (inline SVG).
+std::string simulationHtml(const ReportProject& p, std::size_t index) {
+  if (!p.simulation) return "";
+  const ReportSimulation& s = *p.simulation;
+  std::string out = fmt::format("<h3 id=\"{}\">Simulation (<code>simulate</code>)</h3>\n", anchor(index, "simulation"));
+  out += fmt::format("<p>scenario <code>{}</code>{}; the run's files are in <code>{}</code>.</p>\n", esc(s.scenario),
+                     s.module.empty() ? "" : ", module <b>" + esc(s.module) + "</b>", esc(s.folder));
+  if (!s.error.empty()) return out + fmt::format("<p class=\"muted simulation-error\">{}</p>\n", esc(s.error));
+  out += fmt::format("<p class=\"conformance\">trace: <span class=\"{}\">{}</span> — {}</p>\n",
+                     s.conforms ? "verdict-holds" : "verdict-fails", s.conforms ? "conforms" : "does not conform",
+                     esc(s.conformance));
+  if (s.status == 1) out += "<p class=\"failure\">The controller reported missed deadlines.</p>\n";
+  if (s.status == 3) out += "<p class=\"failure\">The controller stopped on a livelock.</p>\n";
+  if (!s.summary.empty()) {
+    out += "<table class=\"simulation-summary\">\n";
+    for (const auto& [what, value] : s.summary)
+      out += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", esc(what), esc(value));
+    out += "</table>\n";
+  }
+  for (const std::string* svg : {&s.trajectorySvg, &s.timelineSvg})
+    if (!svg->empty()) out += "<div class=\"diagram simulation\">\n" + *svg + "</div>\n";
+  return out;
+}
+
 std::string diagramsHtml(const ReportProject& p, std::size_t index) {
   std::string out = "<h3>Elements</h3>\n";
   if (p.diagrams.empty()) return out + "<p class=\"muted\">No elements to draw.</p>\n";
@@ -261,6 +285,7 @@ std::string renderReportHtml(const std::vector<ReportProject>& projects) {
     out += verificationTable(p, i);
     out += counterexamplesHtml(p, i);
     out += codeHtml(p);
+    out += simulationHtml(p, i);
     out += diagramsHtml(p, i);
     out += "</section>\n";
   }

@@ -3,8 +3,11 @@
 // report_command.cpp (diagrams, diagnostics, verify's results, the generated code's summary).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "cli/report_simulation.h"
 
 #include "diagram/diagram.h"
 #include "verify/result.h"
@@ -35,6 +38,7 @@ struct ReportProject {
   std::vector<verify::AssertionResult> results;
   std::vector<std::string> verifyWarnings;
   std::vector<ReportCodeSummary> code;
+  std::optional<ReportSimulation> simulation;  // with --scenario
 };
 
 std::string renderReportHtml(const std::vector<ReportProject>& projects);

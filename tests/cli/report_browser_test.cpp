@@ -1,6 +1,7 @@
 // The case study's report in a real browser: headless Chromium loads index.html from disk, and
 // the page must render — its script ran without a console error, the SVGs are in the DOM, the
-// earlier design's R4 counter-example is highlighted on Movement — and a screenshot is taken.
+// earlier design's R4 counter-example is highlighted on Movement, the simulation's pictures are
+// there — and a screenshot is taken.
 // Skips (with a message) only where Chromium is not installed or cannot start.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -69,7 +70,9 @@ TEST(ReportBrowser, CaseStudyPageRendersWithTheR4CounterExampleHighlighted) {
 
   const std::string examples = std::string(RC_SOURCE_DIR) + "/examples/";
   const fs::path out = p.dir / "report";
-  auto r = runRobochart("report " + examples + "exploration-robot " + examples + "exploration-robot-v1 -o " + out.string());
+  // With the default scenario, as `make run` writes it: the simulation's pictures are in the page too.
+  auto r = runRobochart("report " + examples + "exploration-robot " + examples + "exploration-robot-v1 -o " +
+                        out.string() + " --scenario " + examples + "exploration-robot/scenarios/default.json");
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string url = "file://" + (out / "index.html").string();
 
@@ -82,7 +85,9 @@ TEST(ReportBrowser, CaseStudyPageRendersWithTheR4CounterExampleHighlighted) {
   const std::string& html = dom.output;
   EXPECT_NE(html.find("data-report-script=\"done\""), std::string::npos) << "the page's script did not finish";
   // Both designs' four diagrams, and the three counter-example diagrams (v1's R3, R4... drawn once each).
-  EXPECT_GE(count(html, "<svg"), 10u);
+  EXPECT_GE(count(html, "<svg"), 12u);
+  EXPECT_NE(html.find("id=\"p0-simulation\""), std::string::npos);
+  EXPECT_NE(html.find("<span class=\"verdict-holds\">conforms</span>"), std::string::npos);
   EXPECT_NE(html.find("id=\"stm:ExplorationRobotV1::Movement\""), std::string::npos);
   const size_t r4 = html.find("id=\"p1-R4ReadOdometer-timed\"");
   ASSERT_NE(r4, std::string::npos) << "no R4 counter-example for the earlier design";

@@ -108,4 +108,41 @@ TEST(ReportCommand, CaseStudyHighlightsR4OfTheEarlierDesign) {
   EXPECT_NE(html.find("module <b>ExplorationRobotV1::VCModule</b>"), std::string::npos);
 }
 
+// --scenario: the case study's module is simulated (as `simulate` runs it) and the page shows
+// the run — its verdict against the model, the summary and both pictures inline — while the
+// earlier design, which has no platform code, says why it is not simulated.
+TEST(ReportCommand, ScenarioAddsTheSimulationAndItsConformance) {
+  const std::string examples = std::string(RC_SOURCE_DIR) + "/examples/";
+  const std::string scenario = examples + "exploration-robot/scenarios/default.json";
+  TempProject p(Files{{"bad.json", R"({"duration": -5})"}}, "rc-report-scenario");
+  const fs::path out = p.dir / "report";
+  auto r = runRobochart("report " + examples + "exploration-robot " + examples + "exploration-robot-v1 -o " +
+                        out.string() + " --scenario " + scenario);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string html = readFile(out / "index.html");
+  expectSelfContained(html);
+  const size_t at = html.find("<h3 id=\"p0-simulation\">Simulation");
+  ASSERT_NE(at, std::string::npos) << "no simulation section for the case study";
+  const std::string section = html.substr(at, html.find("<h3", at + 1) - at);
+  EXPECT_NE(section.find("module <b>ExplorationRobot::VCModule</b>"), std::string::npos) << section.substr(0, 600);
+  EXPECT_NE(section.find("trace: <span class=\"verdict-holds\">conforms</span>"), std::string::npos)
+      << section.substr(0, 600);
+  EXPECT_NE(section.find("<tr><th>head-on collisions</th><td>0</td></tr>"), std::string::npos);
+  EXPECT_NE(section.find("<tr><th>event found</th>"), std::string::npos) << "the default scenario finds the station";
+  EXPECT_EQ(count(section, "<svg"), 2u) << "the trajectory and the timeline, inline";
+  EXPECT_NE(section.find("<title>default (seed 1)</title>"), std::string::npos);
+  // The run's files beside the page; its trace carries the header conform reads.
+  const std::string trace = readFile(out / "simulation-1" / "trace.txt");
+  EXPECT_EQ(trace.rfind("# robochart trace\n", 0), 0u) << trace.substr(0, 200);
+  const size_t v1 = html.find("<h3 id=\"p1-simulation\">");
+  ASSERT_NE(v1, std::string::npos);
+  EXPECT_NE(html.find("not simulated: the project has no platform code", v1), std::string::npos);
+  // A scenario with a mistake: exit 2 before anything is written.
+  auto bad = runRobochart("report " + examples + "exploration-robot -o " + (p.dir / "bad").string() + " --scenario " +
+                          p.path() + "/bad.json");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("bad.json"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(p.dir / "bad" / "index.html"));
+}
+
 }  // namespace
