@@ -38,11 +38,12 @@ echo
 echo "== robochart simulate examples/exploration-robot --scenario examples/exploration-robot/scenarios/default.json -o build/simulation"
 "$bin" simulate examples/exploration-robot --scenario examples/exploration-robot/scenarios/default.json \
   -o build/simulation --no-warnings || status=1
-# One page with all of it: both designs' diagrams, verdicts and counter-examples, and the code.
-# Its path is the last line, to open in a browser.
+# One page with all of it: both designs' diagrams, verdicts and counter-examples, the code, and
+# the simulation of the default scenario. Its path is the last line, to open in a browser.
 echo
-echo "== robochart report examples/exploration-robot examples/exploration-robot-v1 -o build/report"
-report=$("$bin" report examples/exploration-robot examples/exploration-robot-v1 -o build/report 2>/dev/null) || status=1
-echo "the case study's report (diagrams, verdicts, counter-examples, code; opens offline):"
+echo "== robochart report examples/exploration-robot examples/exploration-robot-v1 -o build/report --scenario examples/exploration-robot/scenarios/default.json"
+report=$("$bin" report examples/exploration-robot examples/exploration-robot-v1 -o build/report \
+  --scenario examples/exploration-robot/scenarios/default.json 2>/dev/null) || status=1
+echo "the case study's report (diagrams, verdicts, counter-examples, code, simulation; opens offline):"
 echo "${report:-build/report/index.html (not written)}"
 exit $status
