@@ -281,7 +281,12 @@ TEST(Generator, SmallModuleBuildsAndRuns) {
   // semantics engine). a.1 (1 < 3): b, then x = f(1) + 1 = 1 on re-entry (the skeleton's f is 0,
   // as the semantics' function without a body); a.5 is refused and waits in its buffer until
   // a.2 replaces it (one place, overwriting): b again.
-  const std::vector<std::string> trace = lines(run.output);
+  // The header first (no project line: the library was given no paths), then the events.
+  const std::vector<std::string> all = lines(run.output);
+  ASSERT_GE(all.size(), 3u) << run.output;
+  EXPECT_EQ(std::vector<std::string>(all.begin(), all.begin() + 3),
+            (std::vector<std::string>{"# robochart trace", "# module: P::M", "# types: native"}));
+  const std::vector<std::string> trace = traceEvents(run.output);
   EXPECT_EQ(trace, (std::vector<std::string>{"P::M::a.in.1", "P::M::b.out", "tock", "tock", "P::M::a.in.2",
                                              "P::M::b.out", "tock"}));
   EXPECT_EQ(replayTrace(g->project->model, *findModule(g->project->model, "M"), {}, trace), "");
