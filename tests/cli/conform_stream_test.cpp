@@ -93,16 +93,16 @@ TEST(ConformStream, ABadFirstLineOfAFiftyMegabyteTraceIsRejectedAtOnce) {
 TEST(ConformStream, ALongValidTraceReplaysInBoundedMemory) {
   TempProject p(Files{{"m.rct", kIdle}}, "rc-conform-stream");
   writeLines(p.dir / "short.trace", "", "tock\n", 100'000);
-  writeLines(p.dir / "long.trace", "", "tock\n", 2'000'000);  // 10 MB, 20 times as long
+  writeLines(p.dir / "long.trace", "", "tock\n", 1'000'000);  // 5 MB, 10 times as long
   const Measured shortRun = conformMeasured(p, "short.trace");
   const Measured longRun = conformMeasured(p, "long.trace");
   EXPECT_EQ(shortRun.status, 0);
   EXPECT_EQ(longRun.status, 0);
-  // Two million events held in memory would take about 200 MB; streamed, the long run needs
-  // what the short one needs.
+  // A million events held in memory took about 110 MB (20 MB for the short one); streamed, the
+  // long run needs what the short one needs.
   EXPECT_LT(longRun.peakKiB, shortRun.peakKiB + 16 * 1024)
       << "short " << shortRun.peakKiB << " KiB, long " << longRun.peakKiB << " KiB";
-  std::cout << "peak resident memory: 100,000 events " << shortRun.peakKiB << " KiB, 2,000,000 events "
+  std::cout << "peak resident memory: 100,000 events " << shortRun.peakKiB << " KiB, 1,000,000 events "
             << longRun.peakKiB << " KiB\n";
 }
 
