@@ -3,35 +3,25 @@
 // project's `platform/` folder) and the embedded simulator (src/sim, Box2D) into one program —
 // cached: an unchanged project is not rebuilt — runs it on the scenario, and writes the files of
 // decisions.md §9 into DIR: trace.txt (checked at once with the concrete replay of `conform`),
-// run.csv, trajectory.svg, timeline.svg and summary.json.
+// run.csv, trajectory.svg, timeline.svg and summary.json. The run itself is simulation_run.h
+// (report --scenario runs it too); the trials and their table are here.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <csignal>
-#include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
-#include <set>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/simulate_progress.h"
 #include "cli/simulation_run.h"
-#include "verify/build.h"
 #include "cli/verify_progress.h"
 #include "cli/verify_project.h"
-#include "verify/target.h"
-#include "codegen/codegen.h"
 #include "semantics/replay_file.h"
-#include "sim/scenario.h"
-#include "syntax/diagnostics.h"
 
 namespace fs = std::filesystem;
 
