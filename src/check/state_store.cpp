@@ -1,5 +1,6 @@
 #include "check/state_store.h"
 
+#include <bit>
 #include <cassert>
 #include <cstdio>
 #include <cstdlib>
@@ -58,7 +59,8 @@ std::uint64_t hashBytes(std::string_view bytes) {
   return mix(h);
 }
 
-StateStore::StateStore(std::size_t fixedWidth) : fixedWidth_(fixedWidth), table_(kInitialSlots, 0) {}
+StateStore::StateStore(std::size_t fixedWidth)
+    : fixedWidth_(fixedWidth), table_(kInitialSlots, 0), shift_(64 - std::countr_zero(kInitialSlots)) {}
 
 std::string_view StateStore::state(StateId id) const {
   if (fixedWidth_ > 0)
@@ -138,14 +140,20 @@ StateStore::InsertResult StateStore::insertHashed(std::string_view state, std::u
 void StateStore::grow() {
   std::vector<Slot> bigger(table_.size() * 2, 0);
   const std::size_t mask = bigger.size() - 1;
+  const unsigned shift = shift_ - 1;
+  // The tag is the hash's top 32 bits: enough for the home slot while the table has at most
+  // 2^32 slots; past that the state's hash is computed again.
+  const bool tagSuffices = shift >= 32;
   for (const Slot slot : table_) {
     if (slot == 0) continue;
-    const auto id = static_cast<StateId>((slot & 0xFFFFFFFFu) - 1);
-    std::size_t i = hashBytes(state(id)) & mask;
+    std::uint64_t hash = slot & 0xFFFFFFFF00000000ull;
+    if (!tagSuffices) hash = hashBytes(state(static_cast<StateId>((slot & 0xFFFFFFFFu) - 1)));
+    std::size_t i = static_cast<std::size_t>(hash >> shift);
     while (bigger[i] != 0) i = (i + 1) & mask;
     bigger[i] = slot;
   }
   table_.swap(bigger);
+  shift_ = shift;
 }
 
 std::vector<StateId> StateStore::pathFromRoot(StateId id) const {

@@ -82,7 +82,10 @@ class StateStore {
   // hash, so most probes that do not match are rejected without touching the arena.
   using Slot = std::uint64_t;
 
-  std::size_t slotIndex(std::uint64_t hash) const { return hash & (table_.size() - 1); }
+  // A state's home slot is given by the top bits of its hash, the bits its tag keeps: growing
+  // the table then places every slot from its tag alone (no state is read, no hash recomputed),
+  // and in the order of the old table, so the new one is written front to back.
+  std::size_t slotIndex(std::uint64_t hash) const { return static_cast<std::size_t>(hash >> shift_); }
   bool equalsStored(StateId id, std::string_view state) const;
   void grow();
 
@@ -112,6 +115,7 @@ class StateStore {
   std::size_t closedArenaBytes_ = 0;                  // allocated by all chunks but the last
   std::vector<std::unique_ptr<std::uint64_t[]>> parentChunks_;
   std::vector<Slot> table_;
+  unsigned shift_;  // 64 - log2(table_.size())
 };
 
 }  // namespace rc::check

@@ -513,7 +513,10 @@ void MachineStepper::blockEnd(Config& c, int instance) {
 }
 
 const MachineStepper::ResolvedName& MachineStepper::resolve(const QualifiedName& name) {
-  ResolvedName& entry = nameCache_[(reinterpret_cast<std::uintptr_t>(&name) >> 4) & (kNameCacheSize - 1)];
+  // Mixed by a multiply: the names of one action lie at strides of a power of two apart in the
+  // AST's nodes, which the plain address bits would map to the same entry.
+  const auto key = reinterpret_cast<std::uintptr_t>(&name) >> 4;
+  ResolvedName& entry = nameCache_[(key * 0x9E3779B97F4A7C15ull >> 40) & (kNameCacheSize - 1)];
   if (entry.name != &name) {
     const sema::Model& m = setup_.instantiation->model();
     entry.name = &name;

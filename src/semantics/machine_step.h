@@ -194,7 +194,7 @@ class MachineStepper {
     const ast::Decl* decl = nullptr;
     const sema::Type* type = nullptr;
   };
-  static constexpr std::size_t kNameCacheSize = 64;  // a power of two
+  static constexpr std::size_t kNameCacheSize = 256;  // a power of two
   ResolvedName nameCache_[kNameCacheSize];
   const ResolvedName& resolve(const ast::QualifiedName& name);
   const Config* base_ = nullptr;
