@@ -85,7 +85,8 @@ class Explorer {
   void stopThreads();
 
   TransitionSystem& system_;
-  const CheckOptions& options_;
+  // A copy: callers pass temporaries (the sanitizer once caught a test doing so).
+  const CheckOptions options_;
   StateStore store_;
   bool followTick_ = true;
   std::uint64_t transitions_ = 0;
