@@ -3,6 +3,7 @@
 // iterative Tarjan pass finds the strongly connected components.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <utility>
@@ -31,10 +32,15 @@ class InternalCycles {
   static CounterExample counterExample(const Explorer& explorer, const Lasso& lasso, std::string failure);
 
  private:
-  std::span<const StateId> targetsOf(StateId id) const;
-  std::vector<StateId> onCycleMarks() const;  // per state: 1 if on a cycle
-
-  std::vector<std::size_t> starts_{0};  // starts_[id]..starts_[id+1]: edges of id
+  // Only states with internal edges are recorded (most states of most models have none, and a
+  // search must not pay for them): `sources_` in id order, and per source its edges.
+  static constexpr std::uint32_t kNotSource = 0xFFFFFFFFu;
+  std::uint32_t sourceIndex(StateId id) const;  // position in sources_, or kNotSource
+  std::span<const StateId> targetsOfSource(std::uint32_t source) const;
+  std::vector<StateId> onCycleMarks() const;  // per source: 1 if on a cycle
+  StateId expanded_ = 0;                      // states added (ids 0..expanded_-1)
+  std::vector<StateId> sources_;
+  std::vector<std::uint64_t> starts_{0};      // starts_[k]..starts_[k+1]: edges of sources_[k]
   std::vector<StateId> targets_;
   std::vector<Label> labels_;
 };
