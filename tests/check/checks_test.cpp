@@ -156,6 +156,25 @@ TEST(DivergenceFree, VisibleCyclesAndFiniteTauChainsDoNotDiverge) {
   EXPECT_EQ(checkDivergenceFree(mixed).verdict, Verdict::Holds);
 }
 
+TEST(DivergenceFree, CyclesAmongStatesWithoutInternalEdgesAreFoundFromTheEarliestEntry) {
+  // Only states with τ-edges are recorded (InternalCycles), so τ-edges into states without any
+  // (3, 6) and states without them between the cycle's members must not change the answer.
+  // BFS ids equal the indices: 0 -a-> 1, 0 -b-> 2; 1 -τ-> 3 (3 -c-> 3); the cycle 2 -τ-> 4 -τ->
+  // 5 -τ-> 2 with 4 -τ-> 6 (a dead end); 5 -d-> 7 and a τ self-loop at 7, found later.
+  // The earliest state on a cycle is 2 (stem <b>); the loop is 4, 5, back to 2.
+  ExplicitLts lts = makeLts(8, {"a", "b", "c", "d"},
+                            {{0, 0, 1}, {0, 1, 2}, {1, kTau, 3}, {3, 2, 3}, {2, kTau, 4}, {4, kTau, 5}, {4, kTau, 6},
+                             {5, kTau, 2}, {5, 3, 7}, {7, kTau, 7}});
+  const CheckResult result = checkDivergenceFree(lts);
+  ASSERT_EQ(result.verdict, Verdict::Fails);
+  const CounterExample& example = *result.counterExample;
+  EXPECT_EQ(pathStates(example.path), (Indices{0, 2}));
+  ASSERT_EQ(example.loop.size(), 3u);
+  EXPECT_EQ(ExplicitLts::decode(example.loop[0].state), 4u);
+  EXPECT_EQ(ExplicitLts::decode(example.loop[1].state), 5u);
+  EXPECT_EQ(ExplicitLts::decode(example.loop[2].state), 2u);
+}
+
 TEST(DivergenceFree, UnreachableTauCycleIsIgnored) {
   ExplicitLts lts = makeLts(3, {"a"}, {{0, 0, 0}, {1, kTau, 2}, {2, kTau, 1}});
   EXPECT_EQ(checkDivergenceFree(lts).verdict, Verdict::Holds);
