@@ -45,6 +45,9 @@ struct CheckOptions {
   // the calling thread alone, and a search that never has one never clones its system). Tests
   // set 1 so that tiny systems take the parallel path; it does not change any result.
   std::size_t minParallelBatch = 512;
+  // Keep the visited set compact (StateStore::collapseParts, with the system's splitState):
+  // less memory per state, more time per transition. Results do not depend on it.
+  bool compactStates = false;
 };
 
 // One transition of a counter-example and the state it leads to.

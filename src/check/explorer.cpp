@@ -74,6 +74,10 @@ Explorer::Explorer(TransitionSystem& system, const CheckOptions& options)
     : system_(system), options_(options), store_(system.stateWidth()), pool_(std::make_unique<Pool>()),
       start_(std::chrono::steady_clock::now()) {
   if (options_.maxMemoryBytes != 0) residentBytes_ = residentBytes();
+  if (options_.compactStates)
+    store_.collapseParts([&system](std::string_view state, std::vector<std::string_view>& parts) {
+      return system.splitState(state, parts);
+    });
   auto first = std::make_unique<Worker>();
   first->system = &system_;
   workers_.push_back(std::move(first));

@@ -27,6 +27,12 @@ class RefinementProduct final : public TransitionSystem {
   std::optional<EventId> tockEvent() const override { return impl_.tockEvent(); }
   // A pair is the node id (4 bytes) followed by the implementation state.
   std::size_t stateWidth() const override { return implWidth_ == 0 ? 0 : 4 + implWidth_; }
+  // The normal-form node (4 bytes), then the implementation's parts.
+  bool splitState(std::string_view state, std::vector<std::string_view>& parts) const override {
+    if (state.size() < 4) return false;
+    parts.push_back(state.substr(0, 4));
+    return impl_.splitState(implOf(state), parts);
+  }
   void initialState(std::string& out) override;
   void forEachSuccessor(std::string_view pair, SuccessorCallback callback) override;
   // A product over a clone of the implementation sharing this one's normal form, whose nodes

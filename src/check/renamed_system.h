@@ -25,6 +25,9 @@ class RenamedSystem final : public TransitionSystem {
   std::string_view eventName(EventId e) const override { return names_[e]; }
   std::optional<EventId> tockEvent() const override { return inner_.tockEvent(); }
   std::size_t stateWidth() const override { return inner_.stateWidth(); }
+  bool splitState(std::string_view state, std::vector<std::string_view>& parts) const override {
+    return inner_.splitState(state, parts);
+  }
   void initialState(std::string& out) override { inner_.initialState(out); }
   void forEachSuccessor(std::string_view state, SuccessorCallback callback) override {
     inner_.forEachSuccessor(state, callback);

@@ -1,5 +1,6 @@
 #include "check/state_store.h"
 
+#include <atomic>
 #include <bit>
 #include <cassert>
 #include <cstdio>
@@ -60,9 +61,12 @@ std::uint64_t hashBytes(std::string_view bytes) {
 }
 
 StateStore::StateStore(std::size_t fixedWidth)
-    : fixedWidth_(fixedWidth), table_(kInitialSlots, 0), shift_(64 - std::countr_zero(kInitialSlots)) {}
+    : fixedWidth_(fixedWidth), table_(kInitialSlots, 0), shift_(64 - std::countr_zero(kInitialSlots)) {
+  static std::atomic<std::uint64_t> stores{0};
+  serial_ = ++stores;
+}
 
-std::string_view StateStore::state(StateId id) const {
+std::string_view StateStore::stored(StateId id) const {
   if (fixedWidth_ > 0)
     return {stateChunks_[id >> kChunkShift].get() + (id & kChunkMask) * fixedWidth_, fixedWidth_};
   const ArenaChunk& chunk = arenaChunks_[id >> kChunkShift];
@@ -72,11 +76,108 @@ std::string_view StateStore::state(StateId id) const {
 }
 
 bool StateStore::equalsStored(StateId id, std::string_view state) const {
-  std::string_view stored = this->state(id);
-  return stored.size() == state.size() && std::memcmp(stored.data(), state.data(), state.size()) == 0;
+  std::string_view bytes = stored(id);
+  return bytes.size() == state.size() && std::memcmp(bytes.data(), state.data(), state.size()) == 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Collapsed parts. A record is 1 and then the number of each part (varints), or 0 and the
+// state's bytes when the splitter does not cut it.
+
+namespace {
+
+void putVarint(std::string& out, std::uint64_t v) {
+  while (v >= 0x80) {
+    out.push_back(static_cast<char>((v & 0x7F) | 0x80));
+    v >>= 7;
+  }
+  out.push_back(static_cast<char>(v));
+}
+
+}  // namespace
+
+void StateStore::collapseParts(Splitter split) {
+  assert(size_ == 0);
+  if (fixedWidth_ == 0) split_ = std::move(split);
+}
+
+bool StateStore::recordOf(std::string_view state, bool addParts, std::string& record) const {
+  thread_local std::vector<std::string_view> pieces;
+  pieces.clear();
+  record.clear();
+  if (!split_(state, pieces)) {
+    record.push_back('\0');
+    record.append(state);
+    return true;
+  }
+  record.push_back('\1');
+  // The successors of one state share most of their parts with each other: each thread
+  // remembers, per position, the last part it found and its number (numbers never change).
+  struct Last {
+    std::uint64_t store = 0;  // serial_ of the store (an address could be reused by another)
+    std::vector<std::string> bytes;
+    std::vector<StateId> ids;
+  };
+  thread_local Last last;
+  if (last.store != serial_) {
+    last.store = serial_;
+    last.bytes.clear();
+    last.ids.clear();
+  }
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (k == parts_.size()) {
+      if (!addParts) return false;
+      parts_.push_back(std::make_unique<StateStore>());
+    }
+    if (k == last.ids.size()) {
+      last.bytes.emplace_back();
+      last.ids.push_back(kNoState);
+    }
+    StateId part = last.ids[k];
+    if (part == kNoState || last.bytes[k] != pieces[k]) {
+      StateStore& dictionary = *parts_[k];
+      part = addParts ? dictionary.insert(pieces[k], kNoState, 0).id : dictionary.find(pieces[k]);
+      if (part == kNoState) return false;
+      last.bytes[k].assign(pieces[k]);
+      last.ids[k] = part;
+    }
+    putVarint(record, part);
+  }
+  return true;
+}
+
+std::string_view StateStore::state(StateId id) const {
+  if (!split_) return stored(id);
+  thread_local std::string bytes;
+  const std::string_view record = stored(id);
+  bytes.clear();
+  if (record.empty() || record[0] == '\0') {
+    bytes.append(record.substr(record.empty() ? 0 : 1));
+    return bytes;
+  }
+  std::size_t k = 0;
+  std::uint64_t part = 0;
+  int shift = 0;
+  for (std::size_t i = 1; i < record.size(); ++i) {
+    const auto b = static_cast<unsigned char>(record[i]);
+    part |= static_cast<std::uint64_t>(b & 0x7F) << shift;
+    if (b & 0x80) {
+      shift += 7;
+      continue;
+    }
+    bytes.append(parts_[k++]->stored(static_cast<StateId>(part)));
+    part = 0;
+    shift = 0;
+  }
+  return bytes;
 }
 
 StateId StateStore::findHashed(std::string_view state, std::uint64_t hash) const {
+  if (split_) {
+    thread_local std::string record;
+    if (!recordOf(state, false, record)) return kNoState;  // a part never seen: a new state
+    state = record;
+  }
   const std::uint64_t tag = hash >> 32;
   const std::size_t mask = table_.size() - 1;
   for (std::size_t i = slotIndex(hash);; i = (i + 1) & mask) {
@@ -90,6 +191,11 @@ StateId StateStore::findHashed(std::string_view state, std::uint64_t hash) const
 StateStore::InsertResult StateStore::insertHashed(std::string_view state, std::uint64_t hash,
                                                   StateId parent, Label label) {
   assert(fixedWidth_ == 0 || state.size() == fixedWidth_);
+  if (split_) {
+    thread_local std::string record;
+    recordOf(state, true, record);
+    state = record;
+  }
   // Grow at 3/4 load: linear probing stays short and a slot costs at most 8/0.375 bytes/state.
   if ((size() + 1) * 4 > table_.size() * 3) grow();
   const std::uint64_t tag = hash >> 32;
@@ -165,9 +271,11 @@ std::vector<StateId> StateStore::pathFromRoot(StateId id) const {
 std::size_t StateStore::memoryBytes() const {
   std::size_t arena = closedArenaBytes_;
   if (!arenaChunks_.empty()) arena += arenaChunks_.back().bytes.capacity() + kChunkStates * sizeof(std::uint32_t);
+  std::size_t dictionaries = 0;
+  for (const auto& d : parts_) dictionaries += d->memoryBytes();
   return stateChunks_.size() * kChunkStates * fixedWidth_ + arena +
          parentChunks_.size() * kChunkStates * sizeof(std::uint64_t) +
-         table_.capacity() * sizeof(Slot);
+         table_.capacity() * sizeof(Slot) + dictionaries;
 }
 
 std::size_t StateStore::memoryBytesAfterGrowth() const {

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -29,6 +30,15 @@ class StateStore {
   // kept); 0: widths vary.
   explicit StateStore(std::size_t fixedWidth = 0);
 
+  // Collapse compression (as SPIN's COLLAPSE): from now on (call it before the first insert)
+  // each state is cut by `split` into parts, each part is kept once in a dictionary of its
+  // position, and the state is stored as the numbers of its parts (a varint each): a state of
+  // seven 4-byte machine segments takes 8 bytes instead of 28. `split` is called from the
+  // threads that call find, so it must be safe for that; a state it does not split is stored
+  // whole. Look-ups and inserts cost one dictionary look-up per part more.
+  using Splitter = std::function<bool(std::string_view, std::vector<std::string_view>&)>;
+  void collapseParts(Splitter split);
+
   struct InsertResult {
     StateId id;
     bool inserted;  // false: the state was already there (its parent is left unchanged)
@@ -52,7 +62,7 @@ class StateStore {
     const Slot slot = table_[slotIndex(hash)];
     if (slot != 0 && (slot >> 32) == (hash >> 32)) {
       const auto id = static_cast<StateId>((slot & 0xFFFFFFFFu) - 1);
-      __builtin_prefetch(state(id).data());
+      __builtin_prefetch(stored(id).data());
     }
   }
 
@@ -60,7 +70,9 @@ class StateStore {
   StateId find(std::string_view state) const { return findHashed(state, hashBytes(state)); }
   StateId findHashed(std::string_view state, std::uint64_t hash) const;
 
-  // The bytes of a state; the view is invalidated by the next insert.
+  // The bytes of a state; the view is invalidated by the next insert and, when the store
+  // collapses parts, by the next call of state() on the same thread (it is rebuilt in a
+  // buffer of the calling thread).
   std::string_view state(StateId id) const;
 
   StateId parent(StateId id) const { return static_cast<StateId>(parentOf(id)); }
@@ -87,6 +99,11 @@ class StateStore {
   // and in the order of the old table, so the new one is written front to back.
   std::size_t slotIndex(std::uint64_t hash) const { return static_cast<std::size_t>(hash >> shift_); }
   bool equalsStored(StateId id, std::string_view state) const;
+  // What the arena holds for a state: its bytes, or with collapsed parts its record.
+  std::string_view stored(StateId id) const;
+  // The record of `state` (collapsed parts): with `addParts`, parts not seen before are added
+  // to their dictionaries; without, false when one is missing (so the state is not stored).
+  bool recordOf(std::string_view state, bool addParts, std::string& record) const;
   void grow();
 
   // Layout. Per-state data lives in chunks of kChunkStates states, allocated whole: no
@@ -116,6 +133,10 @@ class StateStore {
   std::vector<std::unique_ptr<std::uint64_t[]>> parentChunks_;
   std::vector<Slot> table_;
   unsigned shift_;  // 64 - log2(table_.size())
+  Splitter split_;  // collapseParts
+  std::uint64_t serial_;  // distinct for every store made, for recordOf's per-thread memo
+  // Per part position, its dictionary (part bytes -> number); added to only by insert.
+  mutable std::vector<std::unique_ptr<StateStore>> parts_;
 };
 
 }  // namespace rc::check

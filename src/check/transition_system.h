@@ -11,6 +11,7 @@
 #include <string_view>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace rc::check {
 
@@ -75,6 +76,17 @@ class TransitionSystem {
 
   // The width in bytes of every state, or 0 when widths vary.
   virtual std::size_t stateWidth() const = 0;
+
+  // For compact visited sets (CheckOptions::compactStates): cuts `state` into parts that recur
+  // across states (a RoboChart system: one per machine instance, then the shared tail), each a
+  // view into `state`, so that the store keeps each part once and a state as the numbers of its
+  // parts. A function of the bytes alone, safe to call from several threads at once; false (the
+  // default) keeps the state whole.
+  virtual bool splitState(std::string_view state, std::vector<std::string_view>& parts) const {
+    (void)state;
+    (void)parts;
+    return false;
+  }
 
   // Writes the initial state into `out` (replacing its contents).
   virtual void initialState(std::string& out) = 0;

@@ -30,6 +30,7 @@ struct ExploreOptions {
   std::size_t minParallelBatch = 0;  // 0: the library's default (hidden option, for tests)
   bool noWarnings = false;
   bool noMoveCache = false;
+  bool compactStates = false;
 };
 
 int fail(const std::string& message, int status) {
@@ -65,6 +66,7 @@ int runExplore(const ExploreOptions& opt) {
   check::CheckOptions options;
   options.maxStates = opt.maxStates;
   options.threads = opt.threads;
+  options.compactStates = opt.compactStates;
   if (opt.minParallelBatch != 0) options.minParallelBatch = opt.minParallelBatch;
   options.cancel = &installInterruptFlag();
   options.progress = [&progress](const check::Statistics& s) { progress.update(s); };
@@ -121,6 +123,8 @@ void addExploreCommand(CLI::App& app, Action& run) {
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
   cmd->add_flag("--no-move-cache", opt->noMoveCache,
                 "compute every state's successors with the interpreter (no memoised machine moves; to compare)");
+  cmd->add_flag("--compact-states", opt->compactStates,
+                "store each machine's configuration once and states as their numbers: less memory, more time");
   cmd->callback([opt, &run] { run = [opt] { return runExplore(*opt); }; });
 }
 

@@ -36,6 +36,7 @@ struct VerifyOptions {
   bool allowEmpty = false;
   bool noReduction = false;
   bool noMoveCache = false;
+  bool compactStates = false;
   std::vector<std::string> only;
 };
 
@@ -125,6 +126,7 @@ int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
   settings.maxMemoryBytes = maxMemory;
   settings.reduce = !opt.noReduction;
   settings.cacheMoves = !opt.noMoveCache;
+  settings.compactStates = opt.compactStates;
   settings.threads = opt.threads;
   settings.minParallelBatch = opt.minParallelBatch;
   settings.cancel = &installInterruptFlag();
@@ -231,6 +233,8 @@ void addVerifyCommand(CLI::App& app, Action& run) {
   cmd->add_flag("--no-reduction", opt->noReduction, "explore every state: no chasing of local internal steps");
   cmd->add_flag("--no-move-cache", opt->noMoveCache,
                 "compute every state's successors with the interpreter (no memoised machine moves; to compare)");
+  cmd->add_flag("--compact-states", opt->compactStates,
+                "store each machine's configuration once and states as their numbers: less memory, more time");
   cmd->add_option("--only", opt->only, "check only the assertions with these names");
   cmd->add_flag("--allow-empty", opt->allowEmpty, "a project without assertions succeeds (else exit 2)");
   cmd->callback([opt, &run] { run = [opt] { return runVerify(*opt); }; });

@@ -58,6 +58,19 @@ class System final : public RoboChartSystem {
     return s_->channels[s_->tockChannel].base;
   }
   std::size_t stateWidth() const override { return 0; }
+  // One part per instance's segment, then the tail (compact visited sets).
+  bool splitState(std::string_view state, std::vector<std::string_view>& parts) const override {
+    if (state == kTerminatedState) return false;
+    std::size_t pos = 0;
+    for (std::size_t i = 0; i < s_->instances.size(); ++i) {
+      const std::size_t length = skipStack(state.substr(pos), layout_, static_cast<int>(i));
+      if (length == static_cast<std::size_t>(-1)) return false;
+      parts.push_back(state.substr(pos, length));
+      pos += length;
+    }
+    parts.push_back(state.substr(pos));
+    return true;
+  }
 
   void initialState(std::string& out) override {
     Config c;

@@ -142,6 +142,9 @@ class ThreadedBuild::View final : public check::TransitionSystem {
   std::string_view eventName(check::EventId event) const override { return system_.eventName(event); }
   std::optional<check::EventId> tockEvent() const override { return system_.tockEvent(); }
   std::size_t stateWidth() const override { return system_.stateWidth(); }
+  bool splitState(std::string_view state, std::vector<std::string_view>& parts) const override {
+    return system_.splitState(state, parts);
+  }
   void initialState(std::string& out) override { system_.initialState(out); }
   void forEachSuccessor(std::string_view state, check::SuccessorCallback callback) override {
     system_.forEachSuccessor(state, callback);

@@ -101,6 +101,7 @@ class SemanticsRun {
     threaded_ = std::make_unique<ThreadedBuild>(project_, request, built);
     options_.maxStates = settings_.maxStates;
     options_.threads = settings_.threads;
+    options_.compactStates = settings_.compactStates;
     if (settings_.minParallelBatch != 0) options_.minParallelBatch = settings_.minParallelBatch;
     options_.maxMemoryBytes = settings_.maxMemoryBytes;
     options_.cancel = settings_.cancel;

@@ -23,6 +23,8 @@ struct VerifySettings {
   bool reduce = true;
   // Memoised local moves (SystemOptions::cacheLocalMoves); off with --no-move-cache, to compare.
   bool cacheMoves = true;
+  // A compact visited set (check::CheckOptions::compactStates); on with --compact-states.
+  bool compactStates = false;
   unsigned threads = 1;  // check::CheckOptions::threads (0: one per core)
   std::size_t minParallelBatch = 0;  // check::CheckOptions::minParallelBatch; 0: its default
   const std::atomic<bool>* cancel = nullptr;

@@ -285,6 +285,7 @@ class ProcessRun {
     o.maxStates = settings_.maxStates;
     o.maxMemoryBytes = settings_.maxMemoryBytes;
     o.threads = settings_.threads;
+    o.compactStates = settings_.compactStates;
     if (settings_.minParallelBatch != 0) o.minParallelBatch = settings_.minParallelBatch;
     o.cancel = settings_.cancel;
     return o;

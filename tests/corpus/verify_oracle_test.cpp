@@ -209,4 +209,46 @@ TEST(VerifyOracle, ReductionsKeepEveryVerdictAndCounterExample) {
   EXPECT_TRUE(problems.empty()) << problems.size() << " difference(s):\n" << all;
 }
 
+// A compact visited set (--compact-states) stores the same states differently: every verdict,
+// state count and counter-example must be what the plain store gives, on every folder.
+TEST(VerifyOracle, CompactStatesKeepEveryResult) {
+  const fs::path root = rc::testing::corpusDir() / "robochart-tests";
+  if (!fs::is_directory(root)) GTEST_SKIP() << "corpus not found at " << root;
+  std::vector<fs::path> folders;
+  for (const auto& entry : fs::directory_iterator(root))
+    if (entry.is_directory() && !kSkippedFolders.count(entry.path().filename().string())) folders.push_back(entry.path());
+  for (const auto& entry : fs::directory_iterator(fs::path(RC_SOURCE_DIR) / "examples"))
+    if (entry.is_directory()) folders.push_back(entry.path());
+  std::sort(folders.begin(), folders.end());
+  // (file, assertion) → its results without the times.
+  auto outcomes = [](const FolderRun& run) {
+    std::map<std::string, std::string> out;
+    auto report = nlohmann::json::parse(run.out, nullptr, false);
+    if (report.is_discarded() || !report.contains("assertions")) return out;
+    for (auto a : report["assertions"]) {
+      const std::string key = a["file"].get<std::string>() + " " + a["name"].get<std::string>();
+      a.erase("seconds");
+      for (auto& r : a["results"]) r.erase("seconds");
+      out[key] = a.dump();
+    }
+    return out;
+  };
+  std::vector<std::string> problems;
+  std::size_t compared = 0;
+  for (const auto& folder : folders) {
+    const auto plain = outcomes(verifyFolder(folder.string()));
+    const auto compact = outcomes(verifyFolder(folder.string(), "--compact-states"));
+    for (const auto& [key, value] : plain) {
+      auto it = compact.find(key);
+      if (it == compact.end() || it->second != value)
+        problems.push_back(key + ":\n    plain   " + value + "\n    compact " + (it == compact.end() ? "missing" : it->second));
+    }
+    compared += plain.size();
+  }
+  EXPECT_GT(compared, 200u);
+  std::string all;
+  for (const auto& p : problems) all += "  " + p + "\n";
+  EXPECT_TRUE(problems.empty()) << problems.size() << " difference(s):\n" << all;
+}
+
 }  // namespace
