@@ -8,10 +8,13 @@
 //   Set(T): 2^|T| (all subsets)     Seq(T): sum over k = 0..B.seqMaxLength of |T|^k
 //   string: sequences of length ≤ B.seqMaxLength over B.stringChars
 //   A <-> B: 2^(|A|·|B|)            A -> B (partial functions): (|B|+1)^|A|
-//   unit: 1.  Type variables, vectors and matrices have no carrier.
+//   vector(T, n): |T|^n (a sequence of exactly n elements)   matrix(T, r, c): |T|^(r·c) (a
+//   sequence of r rows, each a sequence of c elements)
+//   unit: 1.  Type variables have no carrier.
 // Every carrier is sorted by `compare`, so indexInCarrier is a binary search. In the concrete
 // domain numbers and strings have no carrier; types built only from finite leaves still do.
 #include "semantics/domain.h"
+#include "semantics/vector_values.h"
 
 #include <algorithm>
 #include <cmath>
@@ -276,11 +279,14 @@ Value ValueDomain::defaultValue(const sema::Type* type) const {
       return Value::set({});
     case TypeKind::Seq:
       return Value::seq({});
-    case TypeKind::Vector: {
-      std::vector<Value> elems;
-      for (std::int64_t k = 0; k < (type->dims.empty() ? 0 : type->dims[0]); ++k)
-        elems.push_back(defaultValue(type->args[0]));
-      return Value::seq(std::move(elems));
+    case TypeKind::Vector:
+    case TypeKind::Matrix: {
+      // n defaults, or r rows of c defaults (vector_values.h: the shape of these values).
+      std::vector<Value> row;
+      for (std::int64_t k = 0; k < shapeColumns(type); ++k) row.push_back(defaultValue(type->args[0]));
+      if (type->kind == TypeKind::Vector) return Value::seq(std::move(row));
+      std::vector<Value> rows(static_cast<std::size_t>(shapeRows(type)), Value::seq(row));
+      return Value::seq(std::move(rows));
     }
     case TypeKind::Unit:
       return Value::unit();
@@ -307,6 +313,10 @@ Value ValueDomain::coerce(const sema::Type* type, Value v) const {
     case TypeKind::Product:
       if (v.kind == ValueKind::Tuple && v.elems.size() == type->args.size())
         for (size_t k = 0; k < v.elems.size(); ++k) v.elems[k] = coerce(type->args[k], std::move(v.elems[k]));
+      return v;
+    case TypeKind::Vector:
+    case TypeKind::Matrix:
+      forEachElement(v, type, [&](Value& e) { e = coerce(type->args[0], std::move(e)); });
       return v;
     case TypeKind::Function:
     case TypeKind::Relation:
@@ -365,6 +375,13 @@ bool ValueDomain::contains(const sema::Type* type, const Value& v) const {
       for (const Value& e : v.elems)
         if (!contains(type->args[0], e)) return false;
       return true;
+    case TypeKind::Vector:
+    case TypeKind::Matrix: {
+      if (!hasShape(v, type)) return false;
+      bool all = true;
+      forEachElement(const_cast<Value&>(v), type, [&](Value& e) { all = all && contains(type->args[0], e); });
+      return all;
+    }
     case TypeKind::Product:
       if (v.kind != ValueKind::Tuple || v.elems.size() != type->args.size()) return false;
       for (size_t k = 0; k < v.elems.size(); ++k)
@@ -540,6 +557,21 @@ bool ValueDomain::build(const sema::Type* type, std::size_t limit, std::vector<V
           if (++choice[k] <= b->size()) break;
           choice[k] = 0;
         }
+      }
+      break;
+    }
+    case TypeKind::Vector:
+    case TypeKind::Matrix: {
+      // Every sequence of n elements of T (a matrix: of r rows, each every vector of c).
+      const auto* c = sub(type->args[0]);
+      if (!c) return false;
+      std::vector<Value> rows;
+      if (!allSequences(*c, static_cast<std::size_t>(shapeColumns(type)), limit, rows)) return tooLarge(0);
+      if (type->kind == TypeKind::Vector) {
+        out = std::move(rows);
+      } else {
+        std::sort(rows.begin(), rows.end());
+        if (!allSequences(rows, static_cast<std::size_t>(shapeRows(type)), limit, out)) return tooLarge(0);
       }
       break;
     }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "semantics/domain.h"
+#include "semantics/vector_values.h"
 
 namespace rc::semantics {
 
@@ -122,6 +123,20 @@ std::optional<Value> ValueDomain::finiteMember(const sema::Type* type, const Val
       if (v.kind != ValueKind::Seq || v.elems.size() > bounds_.seqMaxLength || !each(type->args[0], elems))
         return std::nullopt;
       return Value::seq(std::move(elems));
+    }
+    case TypeKind::Vector:
+    case TypeKind::Matrix: {
+      // A sequence of the type's shape whose elements are members (vector_values.h).
+      if (!hasShape(v, type)) return std::nullopt;
+      Value m = v;
+      bool ok = true;
+      forEachElement(m, type, [&](Value& x) {
+        if (!ok) return;
+        auto e = finiteMember(type->args[0], x, error);
+        if (e) x = std::move(*e); else ok = false;
+      });
+      if (!ok) return std::nullopt;
+      return m;
     }
     case TypeKind::String: {
       if (v.kind != ValueKind::Seq) return std::nullopt;

@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "semantics/toolkit.h"
+#include "semantics/vector_values.h"
 
 namespace rc::semantics {
 
@@ -147,6 +148,20 @@ class EvalWalk {
   EvalStatus index(const ast::Expr& e, Value& out);
   EvalStatus field(const ast::Expr& e, Value& out);
   EvalStatus recordLit(const ast::Expr& e, Value& out);
+  // The outcome of a vector or matrix operation (vector_values.h) as the walk reports it: an
+  // error with the operands, or a saturation note as scalar arithmetic makes one.
+  EvalStatus linear(const LinearOutcome& r, const ast::Expr& e, const std::string& what) {
+    if (r.status != EvalStatus::Ok) return error(r.why + " (" + what + ")", e);
+    if (r.saturated && dom_.wantsNote(e.range))
+      dom_.noteOutOfBounds(e.range, what + " has an element outside " +
+                                        dom_.boundDescription(vectorElementType(model_.typeOf(e))) +
+                                        ": that element stays the left operand's (RoboTool's saturation); "
+                                        "widen the bound with --set");
+    return EvalStatus::Ok;
+  }
+  static const sema::Type* vectorElementType(const sema::Type* t) {
+    return t && (t->kind == sema::TypeKind::Vector || t->kind == sema::TypeKind::Matrix) ? t->args[0] : t;
+  }
 
   // Calls `body(values)` for every assignment of the binders of `e` (odometer over carriers).
   template <class F> EvalStatus forEachBinding(const ast::Expr& e, F body);
@@ -269,6 +284,7 @@ EvalStatus EvalWalk::eval(const ast::Expr& e, Value& out) {
       std::vector<Value> elems;
       if (EvalStatus s = evalAll(e.ops, 0, elems); s != EvalStatus::Ok) return s;
       out = Value::seq(std::move(elems));
+      if (e.kind == K::VectorLit) out = dom_.coerce(impl_.resolve(e, model_).type, std::move(out));
       return EvalStatus::Ok;
     }
     case K::SetLit: {
@@ -320,10 +336,29 @@ EvalStatus EvalWalk::eval(const ast::Expr& e, Value& out) {
       out = Value::boolean(result);
       return EvalStatus::Ok;
     }
-    case K::MatrixLit:
+    case K::MatrixLit: {
+      // Row-major operands, `e.cols` per row: a sequence of rows (vector_values.h).
+      std::vector<Value> elems;
+      if (EvalStatus s = evalAll(e.ops, 0, elems); s != EvalStatus::Ok) return s;
+      std::vector<Value> rows;
+      const std::size_t cols = e.cols ? e.cols : elems.size();
+      for (std::size_t k = 0; k < elems.size(); k += cols)
+        rows.push_back(Value::seq(std::vector<Value>(elems.begin() + static_cast<std::ptrdiff_t>(k),
+                                                     elems.begin() + static_cast<std::ptrdiff_t>(std::min(k + cols, elems.size())))));
+      out = dom_.coerce(impl_.resolve(e, model_).type, Value::seq(std::move(rows)));
+      return EvalStatus::Ok;
+    }
     case K::Inverse:
-    case K::Transpose:
-      return error("matrices are not supported by the semantics engine", e);
+    case K::Transpose: {
+      Value m;
+      if (EvalStatus s = eval(*e.ops[0], m); s != EvalStatus::Ok) return s;
+      if (m.kind != ValueKind::Seq) return error("transpose and inverse need a matrix, got " + toSourceString(m), e);
+      if (e.kind == K::Transpose) {
+        out = transposeOf(m, impl_.resolve(*e.ops[0], model_).type);
+        return EvalStatus::Ok;
+      }
+      return linear(inverseOf(dom_, m, impl_.resolve(e, model_).type, out), e, "inverse(" + toSourceString(m) + ")");
+    }
     case K::Result:
     case K::From:
     case K::To:
@@ -385,6 +420,8 @@ EvalStatus EvalWalk::unary(const ast::Expr& e, Value& out) {
   }
   Value v;
   if (EvalStatus s = eval(*e.ops[0], v); s != EvalStatus::Ok) return s;
+  if (v.kind == ValueKind::Seq)
+    return linear(linearNeg(dom_, v, impl_.resolve(e, model_).type, out), e, "-" + toSourceString(v));
   if (dom_.neg(v, impl_.resolve(e, model_).type, out) != EvalStatus::Ok)
     return error("cannot negate " + toSourceString(v) + " in this domain", e);
   return EvalStatus::Ok;
@@ -439,6 +476,13 @@ EvalStatus EvalWalk::binary(const ast::Expr& e, Value& out) {
     case B::Div:
     case B::Mod: {
       int op = e.bop == B::Plus ? 0 : e.bop == B::Minus ? 1 : e.bop == B::Mul ? 2 : e.bop == B::Div ? 3 : 4;
+      if (a.kind == ValueKind::Seq || b.kind == ValueKind::Seq) {
+        static const char* const kLinearOps[] = {" + ", " - ", " * ", " / ", " % "};
+        const std::string what = toSourceString(a) + kLinearOps[op] + toSourceString(b);
+        return linear(linearArith(dom_, op, a, impl_.resolve(*e.ops[0], model_).type, b,
+                                  impl_.resolve(*e.ops[1], model_).type, impl_.resolve(e, model_).type, out),
+                      e, what);
+      }
       std::string why;
       bool saturated = false;
       if (dom_.arith(op, a, b, impl_.resolve(e, model_).type, out, &why, &saturated) != EvalStatus::Ok)
@@ -719,6 +763,19 @@ EvalStatus EvalWalk::index(const ast::Expr& e, Value& out) {
     std::string why;
     EvalStatus s = applyRelation(base, idx.size() == 1 ? idx[0] : Value::tuple(idx), out, why);
     if (s != EvalStatus::Ok) return fail(s, why, e.range);
+    return EvalStatus::Ok;
+  }
+  if (idx.size() == 2 && base.kind == ValueKind::Seq && idx[0].kind == ValueKind::Int &&
+      idx[1].kind == ValueKind::Int) {
+    // m[i, j]: row i, column j, both from 1.
+    const std::int64_t i = idx[0].i, j = idx[1].i;
+    if (i < 1 || static_cast<std::uint64_t>(i) > base.elems.size() ||
+        base.elems[static_cast<size_t>(i - 1)].kind != ValueKind::Seq || j < 1 ||
+        static_cast<std::uint64_t>(j) > base.elems[static_cast<size_t>(i - 1)].elems.size())
+      return blocked("index [" + std::to_string(i) + ", " + std::to_string(j) + "] outside the matrix " +
+                         toSourceString(base),
+                     e);
+    out = base.elems[static_cast<size_t>(i - 1)].elems[static_cast<size_t>(j - 1)];
     return EvalStatus::Ok;
   }
   if (idx.size() != 1 || idx[0].kind != ValueKind::Int) return error("an index must be one integer", e);

@@ -26,6 +26,7 @@
 #include "csp/includes.h"
 #include "csp/parser.h"
 #include "semantics/evaluate.h"
+#include "semantics/vector_values.h"
 
 namespace rc::semantics {
 
@@ -406,6 +407,28 @@ bool fromCsp(const csp::Value& v, const sema::Type* t, const ValueDomain& dom, V
       std::vector<Value> elems;
       if (!fromCspList(v.items, t->args[0], dom, elems, why)) return false;
       out = Value::seq(std::move(elems));
+      return true;
+    }
+    case TypeKind::Vector:
+    case TypeKind::Matrix: {
+      // A CSP sequence of the type's shape (a matrix: of rows), as the model's values are
+      // (vector_values.h).
+      if (!v.isSeq()) return wrong();
+      std::vector<Value> elems;
+      for (const csp::Value& x : v.items) {
+        if (t->kind == TypeKind::Vector) {
+          Value y;
+          if (!fromCsp(x, t->args[0], dom, y, why)) return false;
+          elems.push_back(std::move(y));
+          continue;
+        }
+        if (!x.isSeq()) return wrong();
+        std::vector<Value> row;
+        if (!fromCspList(x.items, t->args[0], dom, row, why)) return false;
+        elems.push_back(Value::seq(std::move(row)));
+      }
+      out = Value::seq(std::move(elems));
+      if (!hasShape(out, t)) return wrong();
       return true;
     }
     case TypeKind::Product: {

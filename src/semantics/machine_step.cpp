@@ -585,14 +585,22 @@ bool MachineStepper::assign(Config& c, int instance, const LValue& lhs, const Va
     if (!sel.isField) {
       // `a[i] = v`: sequences and vectors are indexed from 1; outside the sequence the
       // statement blocks, like reading there does.
-      if (sel.index.size() != 1 || (cur->kind != ValueKind::Seq && cur->kind != ValueKind::Tuple)) {
-        fail("assignment to an element needs one index into a sequence or vector", sel.range);
+      // `m[i, j] = v` goes down a matrix's row i, then to its column j (vector_values.h).
+      if (sel.index.empty() || sel.index.size() > 2 || (cur->kind != ValueKind::Seq && cur->kind != ValueKind::Tuple)) {
+        fail("assignment to an element needs one index into a sequence or vector, or two into a matrix", sel.range);
         return false;
       }
-      Value i;
-      if (!eval(c, instance, *sel.index[0], i)) return false;
-      if (i.kind != ValueKind::Int || i.i < 1 || static_cast<std::size_t>(i.i) > cur->elems.size()) return false;
-      chain.push_back(&cur->elems[static_cast<std::size_t>(i.i - 1)]);
+      for (const auto& ix : sel.index) {
+        Value i;
+        cur = chain.back();
+        if (cur->kind != ValueKind::Seq && cur->kind != ValueKind::Tuple) {
+          fail("assignment with two indices to a value that is not a matrix", sel.range);
+          return false;
+        }
+        if (!eval(c, instance, *ix, i)) return false;
+        if (i.kind != ValueKind::Int || i.i < 1 || static_cast<std::size_t>(i.i) > cur->elems.size()) return false;
+        chain.push_back(&cur->elems[static_cast<std::size_t>(i.i - 1)]);
+      }
       continue;
     }
     if (cur->kind != ValueKind::Record) {

@@ -334,6 +334,33 @@ std::optional<Value> parseEventValue(std::string_view text, const sema::Type* ty
       }
       return seq ? Value::seq(std::move(elems)) : Value::set(std::move(elems));
     }
+    case sema::TypeKind::Vector:
+    case sema::TypeKind::Matrix: {
+      // Spelled as sequences (`<1, 2>`, a matrix `<<1, 2>, <3, 4>>`) of exactly the type's shape.
+      if (text.size() < 2 || text.front() != '<' || text.back() != '>') return std::nullopt;
+      const std::string_view inner = text.substr(1, text.size() - 2);
+      std::vector<Value> elems;
+      if (inner.find_first_not_of(' ') != std::string_view::npos) {
+        for (std::string_view part : splitOutsideBrackets(inner, ',')) {
+          std::optional<Value> v;
+          if (type->kind == sema::TypeKind::Vector) {
+            v = parseEventValue(part, type->args[0], model, concreteReals);
+          } else {
+            // a row: a vector of the matrix's columns
+            sema::Type row;
+            row.kind = sema::TypeKind::Vector;
+            row.args = {type->args[0]};
+            row.dims = {type->dims.size() > 1 ? type->dims[1] : -1};
+            v = parseEventValue(part, &row, model, concreteReals);
+          }
+          if (!v) return std::nullopt;
+          elems.push_back(std::move(*v));
+        }
+      }
+      const std::int64_t want = type->dims.empty() ? -1 : type->dims[0];
+      if (want >= 0 && elems.size() != static_cast<std::size_t>(want)) return std::nullopt;
+      return Value::seq(std::move(elems));
+    }
     default:
       return std::nullopt;
   }
@@ -515,6 +542,24 @@ struct Decoder {
         v.kind = ValueKind::Set;
         v.elems = std::move(elems);
         return v;
+      }
+      case TypeKind::Vector:
+      case TypeKind::Matrix: {
+        // Encoded as the sequence it is (vector_values.h): a length, then the elements; a
+        // matrix's elements are its rows, each encoded as a vector.
+        std::uint64_t n = readUnsigned(b);
+        std::vector<Value> elems;
+        for (std::uint64_t k = 0; k < n && ok; ++k) {
+          if (t->kind == TypeKind::Vector) {
+            elems.push_back(read(t->args[0], b));
+            continue;
+          }
+          std::uint64_t m = readUnsigned(b);
+          std::vector<Value> row;
+          for (std::uint64_t j = 0; j < m && ok; ++j) row.push_back(read(t->args[0], b));
+          elems.push_back(Value::seq(std::move(row)));
+        }
+        return Value::seq(std::move(elems));
       }
       case TypeKind::Function:
       case TypeKind::Relation: {
