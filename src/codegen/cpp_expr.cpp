@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "codegen/cpp_linear.h"
 #include "codegen/cpp_names.h"
 #include "codegen/cpp_types.h"
 
@@ -53,7 +54,7 @@ std::string cppOf(DefScope& s, const sema::Type* t) { return cppType(s.model, t,
 
 bool isStructured(const sema::Type* t) {
   return t && (t->kind == TypeKind::Product || t->kind == TypeKind::Record || t->kind == TypeKind::Seq ||
-               t->kind == TypeKind::Set || t->kind == TypeKind::Function);
+               t->kind == TypeKind::Set || t->kind == TypeKind::Function || isLinear(t));
 }
 
 const Expr* stripParens(const Expr* e) {
@@ -290,6 +291,13 @@ bool constantIndex(const Expr& e, std::size_t& k) {
 
 std::string indexExpr(DefScope& s, const Expr& e) {
   const sema::Type* base = s.model.typeOf(*e.ops[0]);
+  if (isLinear(base) && (e.ops.size() == 2 || (e.ops.size() == 3 && base->kind == TypeKind::Matrix))) {
+    // v[i], m[i] (a row) and m[i, j], 1-based (robochart/linear.h)
+    std::string out = emitExpr(s, *e.ops[0]);
+    for (std::size_t k = 1; k < e.ops.size(); ++k)
+      out = "robochart::linear::at(" + out + ", static_cast<std::int64_t>(" + emitExpr(s, *e.ops[k]) + "))";
+    return out;
+  }
   if (e.ops.size() != 2 || !base) return unsupported(s, e.range, "this index");
   if (base->kind == TypeKind::Product) {
     std::size_t k = 0;
@@ -339,6 +347,7 @@ std::string nameRef(DefScope& s, const Expr& e, bool allowPredicate) {
 }
 
 std::string numericBinary(DefScope& s, const Expr& e, const char* op) {
+  if (isLinear(s.model.typeOf(*e.ops[0])) || isLinear(s.model.typeOf(*e.ops[1]))) return linearBinary(s, e, op);
   const std::string t = cppType(s.model, s.model.typeOf(e));
   if (!isNumeric(s.model.typeOf(e))) return unsupported(s, e.range, "this operator on non-numbers");
   const std::string o = op;
@@ -654,8 +663,13 @@ std::string emitExpr(DefScope& s, const Expr& e) {
       if (target && from && sema::typeToString(target) == sema::typeToString(from)) return "((void)" + emitExpr(s, *e.ops[0]) + ", true)";
       return unsupported(s, e.range, "this type test");
     }
+    case ExprKind::VectorLit:
+    case ExprKind::MatrixLit: return linearLiteral(s, e, hint);
+    case ExprKind::Transpose:
+    case ExprKind::Inverse: return linearUnary(s, e);
     case ExprKind::Unary:
       if (e.uop == UnaryOp::Not) return "(!" + emitExpr(s, *e.ops[0]) + ")";
+      if (isLinear(type)) return linearUnary(s, e);
       if (!isNumeric(type)) return unsupported(s, e.range, "negation of a non-number");
       if (s.exact) return concat({"robochart::exact::neg(", emitExpr(s, *e.ops[0]), ", ", exactRange(s, type), ")"});
       if (cppType(s.model, type) == "double") return "(-" + castTo("double", emitExpr(s, *e.ops[0])) + ")";
@@ -692,7 +706,8 @@ std::string emitExprAs(DefScope& s, const Expr& e, const sema::Type* target) {
   // Native mode: a sequence, set or tuple of narrower numbers where wider ones are wanted.
   const sema::Type* from = s.model.typeOf(e);
   if (!s.exact && target && from && from->kind == target->kind &&
-      (target->kind == TypeKind::Seq || target->kind == TypeKind::Set || target->kind == TypeKind::Product)) {
+      (target->kind == TypeKind::Seq || target->kind == TypeKind::Set || target->kind == TypeKind::Product ||
+       isLinear(target))) {
     const std::string a = cppOf(s, from), b = cppOf(s, target);
     if (!a.empty() && !b.empty() && a != b) return "robochart::convert<" + b + ">(" + text + ")";
   }

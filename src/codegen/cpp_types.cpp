@@ -71,6 +71,17 @@ std::string composedType(const sema::Type* type, Element element, Capacity capac
       if (!usable(a) || !usable(r)) return {};
       return "robochart::Fn<" + a + ", " + r + ", " + capacity(type->args[0]) + ">";
     }
+    case TypeKind::Vector:
+    case TypeKind::Matrix: {
+      // std::array<T, n>; a matrix the array of its rows (robochart/linear.h).
+      std::string t = element(0);
+      const bool matrix = type->kind == TypeKind::Matrix;
+      if (!usable(t) || type->dims.size() != (matrix ? 2u : 1u)) return {};
+      for (std::int64_t d : type->dims)
+        if (d < 0) return {};
+      std::string row = "std::array<" + t + ", " + std::to_string(type->dims.back()) + ">";
+      return matrix ? "std::array<" + row + ", " + std::to_string(type->dims[0]) + ">" : row;
+    }
     default: return {};
   }
 }
@@ -86,6 +97,8 @@ std::string cppType(const sema::Model& model, const sema::Type* type, bool exact
     case TypeKind::Seq:
     case TypeKind::Set:
     case TypeKind::Function:
+    case TypeKind::Vector:
+    case TypeKind::Matrix:
       return composedType(type, element, [](const sema::Type* key) { return std::to_string(carrierCapacity(key)); });
     case TypeKind::Record: return type->decl ? recordTypeName(model, type->decl) : std::string();
     default: break;
@@ -192,6 +205,33 @@ std::string valueLiteral(const sema::Model& model, const semantics::Value& v, co
       }
       return out + "}";
     }
+    case TypeKind::Vector:
+    case TypeKind::Matrix: {  // `std::array<T, n>{{a, b}}`, a matrix's rows likewise
+      const std::string out = cppType(model, type, exact);
+      if (out.empty() || v.kind != ValueKind::Seq || type->dims.empty() ||
+          v.elems.size() != static_cast<std::size_t>(type->dims[0]))
+        return {};
+      std::string text = out + "{{";
+      for (std::size_t k = 0; k < v.elems.size(); ++k) {
+        std::string c;
+        if (type->kind == TypeKind::Vector) {
+          c = valueLiteral(model, v.elems[k], type->args[0], exact);
+        } else {
+          const semantics::Value& row = v.elems[k];
+          if (row.kind != ValueKind::Seq || row.elems.size() != static_cast<std::size_t>(type->dims[1])) return {};
+          c = "{{";
+          for (std::size_t j = 0; j < row.elems.size(); ++j) {
+            std::string x = valueLiteral(model, row.elems[j], type->args[0], exact);
+            if (x.empty()) return {};
+            c += (j ? ", " : "") + x;
+          }
+          c += "}}";
+        }
+        if (c.empty()) return {};
+        text += (k ? ", " : "") + c;
+      }
+      return text + "}}";
+    }
     case TypeKind::Function: {  // its graph, a set of pairs: `robochart::Fn<A, R, K>::graph({...})`
       if (v.kind != ValueKind::Set || type->args.size() != 2 || v.elems.size() > carrierCapacity(type->args[0])) return {};
       std::string out = cppType(model, type, exact);
@@ -226,6 +266,11 @@ std::string defaultLiteral(const sema::Model& model, const sema::Type* type, boo
         out += (k ? ", " : "") + d;
       }
       return out + ")";
+    }
+    case TypeKind::Vector:
+    case TypeKind::Matrix: {  // element by element (a boolean element starts true)
+      std::string t = cppType(model, type, exact);
+      return t.empty() ? t : "robochart::defaultValue<" + t + ">()";
     }
     case TypeKind::Record:  // the struct's members start at their defaults
     case TypeKind::Seq:
@@ -271,6 +316,16 @@ std::string exactFits(const sema::Model& model, const semantics::ValueDomain& bo
           if (!c.empty()) parts.push_back(c);
         }
       break;
+    case TypeKind::Vector:
+    case TypeKind::Matrix: {
+      std::string c = type->args.empty() ? std::string() : exactFits(model, bounds, type->args[0], "x");
+      if (c.empty()) break;
+      if (type->kind == TypeKind::Matrix)
+        c = "robochart::allOf(row, [&](const auto& x) { return " + c + "; })";
+      parts.push_back("robochart::allOf(" + expr + ", [&](const auto& " + (type->kind == TypeKind::Matrix ? "row" : "x") +
+                      ") { return " + c + "; })");
+      break;
+    }
     case TypeKind::Seq:
     case TypeKind::Set: {
       if (type->kind == TypeKind::Seq)

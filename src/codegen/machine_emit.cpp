@@ -184,6 +184,20 @@ class DefEmitter {
         *type = plan_.model.typeOf(*field);
         continue;
       }
+      if (t && (t->kind == sema::TypeKind::Vector || t->kind == sema::TypeKind::Matrix) && !t->args.empty() &&
+          (sel.index.size() == 1 || (sel.index.size() == 2 && t->kind == sema::TypeKind::Matrix))) {
+        // v[i] = x, m[i, j] = x (robochart/linear.h; 1-based)
+        for (const auto& ix : sel.index)
+          lhs = "robochart::linear::ref(" + lhs + ", static_cast<std::int64_t>(" + emitExpr(scope_, *ix) + "))";
+        if (t->kind == sema::TypeKind::Vector || sel.index.size() == 2) {
+          *type = t->args[0];
+        } else {
+          // one index into a matrix: a row (typecheck_expr.cpp)
+          static sema::TypeTable rows;
+          *type = rows.vector(t->args[0], t->dims.size() > 1 ? t->dims[1] : -1);
+        }
+        continue;
+      }
       if (sel.index.size() != 1 || !t) return unsupported(scope_, sel.range, "this element assignment"), std::string();
       if (t->kind == sema::TypeKind::Seq && !t->args.empty()) {
         lhs += ".ref(static_cast<std::int64_t>(" + emitExpr(scope_, *sel.index[0]) + "))";

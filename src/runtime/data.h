@@ -563,3 +563,6 @@ bool allOf(const C& c, P p) {
 }
 
 }  // namespace robochart
+
+// Vectors and matrices build on the spellings above.
+#include "linear.h"
