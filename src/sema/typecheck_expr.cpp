@@ -318,7 +318,11 @@ const Type* TypeChecker::exprUncached(const Expr& e, const Type* hint) {
       const Type* m = sub(0);
       if (isError(m)) return m;
       if (m->kind == TypeKind::Matrix) {
-        if (e.kind == ExprKind::Inverse) return m;
+        if (e.kind == ExprKind::Inverse) {
+          if (m->dims[0] >= 0 && m->dims[1] >= 0 && m->dims[0] != m->dims[1])
+            return fail("Operand", e.range, "inverse needs a square matrix, but found " + typeToString(m));
+          return m;
+        }
         return tt_.matrix(m->args[0], m->dims[1], m->dims[0]);
       }
       if (m->kind == TypeKind::Vector && e.kind == ExprKind::Transpose) return tt_.matrix(m->args[0], 1, m->dims[0]);
@@ -437,6 +441,8 @@ const Type* TypeChecker::binary(const Expr& e) {
       if ((vecA || vecB) && (e.bop == BinaryOp::Plus || e.bop == BinaryOp::Minus)) {
         if (a->kind == b->kind && a->dims == b->dims) {
           const Type* el = lub(a->args[0], b->args[0]);
+          // as for two numbers: nat - nat is an int (the elements may be negative)
+          if (el && e.bop == BinaryOp::Minus && el->kind == TypeKind::Nat) el = tt_.integer();
           if (el) return tt_.make(a->kind, {el}, a->dims);
         }
         return mismatch("vectors or matrices of the same size");
@@ -448,9 +454,20 @@ const Type* TypeChecker::binary(const Expr& e) {
         if (!el || !isNumeric(el)) return mismatch("numeric vectors or matrices");
         if (!vecA) return tt_.make(b->kind, {el}, b->dims);  // scalar × vector/matrix
         if (!vecB) return tt_.make(a->kind, {el}, a->dims);
-        if (a->kind == TypeKind::Vector && b->kind == TypeKind::Vector) return el;  // dot product
-        if (a->kind == TypeKind::Matrix && b->kind == TypeKind::Matrix) return tt_.matrix(el, a->dims[0], b->dims[1]);
-        if (a->kind == TypeKind::Matrix) return tt_.vector(el, a->dims[0]);
+        // The inner dimensions must agree (an unknown one, -1, was reported as VectorDim).
+        auto agree = [](int64_t x, int64_t y) { return x < 0 || y < 0 || x == y; };
+        if (a->kind == TypeKind::Vector && b->kind == TypeKind::Vector) {  // dot product
+          if (!agree(a->dims[0], b->dims[0])) return mismatch("two vectors of the same size");
+          return el;
+        }
+        if (a->kind == TypeKind::Matrix && b->kind == TypeKind::Matrix) {
+          if (!agree(a->dims[1], b->dims[0])) return mismatch("a matrix with as many columns as the other has rows");
+          return tt_.matrix(el, a->dims[0], b->dims[1]);
+        }
+        if (a->kind == TypeKind::Matrix) {
+          if (!agree(a->dims[1], b->dims[0])) return mismatch("a matrix with as many columns as the vector has elements");
+          return tt_.vector(el, a->dims[0]);
+        }
         return mismatch("a matrix on the left of a vector");
       }
       return mismatch("two numbers");

@@ -211,6 +211,25 @@ TEST(TypeRules, VectorDimensions) {
   }
 }
 
+TEST(TypeRules, VectorAndMatrixProductsNeedMatchingSizes) {
+  // Types of the products (language.md §8) and the sizes that must agree: a 2×3 matrix times a
+  // 3-vector is a 2-vector; times a 2-vector it is an error; inverse needs a square matrix.
+  EXPECT_EQ(typeOfInit("", "[| 1, 2 |] * [| 3, 4 |]"), "nat");
+  EXPECT_EQ(typeOfInit("", "[| 1, 2, 3 ; 4, 5, 6 |] * [| 1, 1, 1 |]"), "vector(nat, 2)");
+  EXPECT_EQ(typeOfInit("", "[| 1, 2, 3 ; 4, 5, 6 |] * [| 1, 0 ; 0, 1 ; 1, 1 |]"), "matrix(nat, 2, 2)");
+  EXPECT_EQ(typeOfInit("", "transpose([| 1, 2, 3 ; 4, 5, 6 |])"), "matrix(nat, 3, 2)");
+  EXPECT_EQ(typeOfInit("", "2 * [| 1, 2 |] + [| 1, 1 |]"), "vector(nat, 2)");
+  EXPECT_EQ(typeOfInit("", "[| 1, 2 |] - [| 1, 1 |]"), "vector(int, 2)");  // as nat - nat is int
+  auto check = [](const std::string& init, const std::string& message) {
+    auto p = checkText("interface I { var c : real = " + init + " }");
+    EXPECT_TRUE(hasDiag(*p, "Operand", message)) << init << "\n" << allDiags(*p);
+  };
+  check("[| 1, 2 |] * [| 3, 4, 5 |]", "two vectors of the same size");
+  check("[| 1, 2, 3 ; 4, 5, 6 |] * [| 1, 1 |]", "as many columns as the vector has elements");
+  check("[| 1, 2, 3 ; 4, 5, 6 |] * [| 1, 0 ; 0, 1 |]", "as many columns as the other has rows");
+  check("inverse([| 1, 2, 3 ; 4, 5, 6 |])", "inverse needs a square matrix");
+}
+
 TEST(TypeRules, ErrorTypeDoesNotCascade) {
   // One unresolved name gives one diagnostic, not a type error for every use around it.
   auto p = checkText(machine("var x : nat", "x = (nope + 1) * 2 ; if nope then skip end"));
