@@ -182,8 +182,8 @@ bool invert(const std::array<std::array<T, N>, N>& m, std::array<std::array<long
   return true;
 }
 
-// Native: the inverse in doubles (R); a singular matrix has none, as in the semantics' concrete
-// replay: a data fault.
+// Native: the inverse with entries of type R; a singular matrix has none, nor has an integer
+// matrix whose inverse is not integral, as in the semantics' concrete replay: a data fault.
 template <typename R, typename T, std::size_t N>
 std::array<std::array<R, N>, N> inverseNative(const std::array<std::array<T, N>, N>& m) {
   std::array<std::array<long double, N>, N> x{};
@@ -193,7 +193,18 @@ std::array<std::array<R, N>, N> inverseNative(const std::array<std::array<T, N>,
     return out;
   }
   for (std::size_t i = 0; i < N; ++i)
-    for (std::size_t j = 0; j < N; ++j) out[i][j] = static_cast<R>(x[i][j]);
+    for (std::size_t j = 0; j < N; ++j) {
+      // an integer matrix's inverse must be integral, as the semantics' replay requires
+      if (!std::is_floating_point<R>::value && std::fabs(x[i][j] - std::round(x[i][j])) > 1e-9L) {
+        dataFault("the inverse has an entry that is not an integer (the model has no value here)");
+        return out;
+      }
+      if (std::is_unsigned<R>::value && x[i][j] < -1e-9L) {
+        dataFault("blocked: a negative value for a nat (the model stops here)");
+        return out;
+      }
+      out[i][j] = static_cast<R>(std::is_floating_point<R>::value ? x[i][j] : std::round(x[i][j]));
+    }
   return out;
 }
 

@@ -321,7 +321,8 @@ const Type* TypeChecker::exprUncached(const Expr& e, const Type* hint) {
         if (e.kind == ExprKind::Inverse) {
           if (m->dims[0] >= 0 && m->dims[1] >= 0 && m->dims[0] != m->dims[1])
             return fail("Operand", e.range, "inverse needs a square matrix, but found " + typeToString(m));
-          return m;
+          // an inverse has fractions even when its operand has none: a matrix of reals
+          return tt_.matrix(tt_.real(), m->dims[0], m->dims[1]);
         }
         return tt_.matrix(m->args[0], m->dims[1], m->dims[0]);
       }

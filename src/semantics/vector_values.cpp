@@ -258,7 +258,16 @@ LinearOutcome inverseOf(const ValueDomain& dom, const Value& m, const sema::Type
     for (std::size_t j = 0; j < n; ++j) {
       const double x = a[i][n + j] == 0 ? 0.0 : a[i][n + j];  // no -0
       if (dom.kind() == DomainKind::Concrete) {
-        entries.push_back(Value::real(x));
+        if (el && el->kind == sema::TypeKind::Real) {
+          entries.push_back(Value::real(x));
+          continue;
+        }
+        // an integer matrix's inverse is a value of its type only when it is integral
+        const double whole = std::round(x);
+        if (std::fabs(x - whole) > 1e-9 || std::fabs(whole) > 9e15)
+          return fail("the inverse has an entry that is not an integer (" + toSourceString(Value::real(x)) +
+                      "): declare the matrix's elements real");
+        entries.push_back(Value::integer(static_cast<std::int64_t>(whole)));
         continue;
       }
       const double whole = std::round(x);

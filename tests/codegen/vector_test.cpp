@@ -13,7 +13,8 @@ namespace rc::testing {
 namespace {
 
 // On pos?x: sum = x + <1, 1>; dot = x · x; then m = [[1, 2], [0, 1]] with m[2, 1] = x[1],
-// rows = m · x, tr = transpose(m), inv = inverse([[2, 1], [1, 1]]) = [[1, -1], [-1, 2]].
+// rows = m · x, tr = transpose(m), inv = inverse([[2, 1], [1, 1]]) = [[1, -1], [-1, 2]] (a
+// matrix of reals: an inverse has fractions in general).
 const char* kVectors = R"(package V
 interface Ev {
 	event pos : vector(int, 2)
@@ -21,7 +22,7 @@ interface Ev {
 	event dot : int
 	event rows : vector(int, 2)
 	event tr : matrix(int, 2, 2)
-	event inv : matrix(int, 2, 2)
+	event inv : matrix(real, 2, 2)
 }
 robotic platform P { uses Ev }
 stm S {

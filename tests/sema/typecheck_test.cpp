@@ -218,6 +218,7 @@ TEST(TypeRules, VectorAndMatrixProductsNeedMatchingSizes) {
   EXPECT_EQ(typeOfInit("", "[| 1, 2, 3 ; 4, 5, 6 |] * [| 1, 1, 1 |]"), "vector(nat, 2)");
   EXPECT_EQ(typeOfInit("", "[| 1, 2, 3 ; 4, 5, 6 |] * [| 1, 0 ; 0, 1 ; 1, 1 |]"), "matrix(nat, 2, 2)");
   EXPECT_EQ(typeOfInit("", "transpose([| 1, 2, 3 ; 4, 5, 6 |])"), "matrix(nat, 3, 2)");
+  EXPECT_EQ(typeOfInit("", "inverse([| 2, 1 ; 1, 1 |])"), "matrix(real, 2, 2)");  // fractions in general
   EXPECT_EQ(typeOfInit("", "2 * [| 1, 2 |] + [| 1, 1 |]"), "vector(nat, 2)");
   EXPECT_EQ(typeOfInit("", "[| 1, 2 |] - [| 1, 1 |]"), "vector(int, 2)");  // as nat - nat is int
   auto check = [](const std::string& init, const std::string& message) {

@@ -46,7 +46,7 @@ TEST(Matrices, LiteralsProductsTransposeAndInverse) {
                          "const k : matrix(int, 2, 2) = 3 * m\n"
                          "const e : int = m[2, 1]\n"
                          // det = 2·1 - 1·1 = 1: the inverse [[1, -1], [-1, 2]] is integral
-                         "const inv : matrix(int, 2, 2) = inverse([| 2, 1 ; 1, 1 |])\n"),
+                         "const inv : matrix(real, 2, 2) = inverse([| 2, 1 ; 1, 1 |])\n"),
             "", wide());
   ASSERT_EQ(errorsOf(*f.project), "");
   ASSERT_NE(f.inst, nullptr);
@@ -65,13 +65,13 @@ TEST(Matrices, LiteralsProductsTransposeAndInverse) {
 TEST(Vectors, ElementsSaturateAsScalarsDo) {
   // core_int = {-2..2}. a + a: 2+2 = 4 leaves the type, so that element stays 2 (the left
   // operand); 1+1 = 2 fits. a · a: Mult(2, 2) = 4 stays 2, Mult(1, 1) = 1, Plus(2, 1) = 3 stays
-  // 2. inverse of 2·I would have 1/2 on its diagonal, which no integer type holds: the whole
-  // result stays the operand.
+  // 2. inverse of 2·I would have 1/2 on its diagonal, which the finite real type (integers) does
+  // not hold: the whole result stays the operand.
   Fixture f(machineModel("const a : vector(int, 2) = [| 2, 1 |]\n"
                          "const s : vector(int, 2) = a + a\n"
                          "const d : int = a * a\n"
-                         "const i : matrix(int, 2, 2) = inverse([| 2, 0 ; 0, 2 |])\n"),
-            "", boundsRequest({{"core_int", "{ -2..2}"}}));
+                         "const i : matrix(real, 2, 2) = inverse([| 2, 0 ; 0, 2 |])\n"),
+            "", boundsRequest({{"core_int", "{ -2..2}"}, {"core_real", "{ -2..2}"}}));
   ASSERT_EQ(errorsOf(*f.project), "");
   ASSERT_NE(f.inst, nullptr);
   EXPECT_EQ(f.value("s"), "<2, 2>");
@@ -88,13 +88,15 @@ TEST(Vectors, ConcreteDomainComputesReals) {
   req.domain = DomainKind::Concrete;
   Fixture f(machineModel("const h : vector(real, 2) = 0.5 * [| 1, 3 |]\n"
                          "const i : matrix(real, 2, 2) = inverse([| 2, 0 ; 0, 4 |])\n"
-                         "const z : matrix(real, 2, 2) = inverse([| 1, 2 ; 2, 4 |])\n"),
+                         "const z : matrix(real, 2, 2) = inverse([| 1, 2 ; 2, 4 |])\n"
+                         "const k : matrix(real, 2, 2) = inverse([| 2, 1 ; 1, 1 |])\n"),
             "", req);
   ASSERT_EQ(errorsOf(*f.project), "");
   ASSERT_NE(f.inst, nullptr);
   EXPECT_EQ(f.value("h"), "<0.5, 1.5>");
   EXPECT_EQ(f.value("i"), "<<0.5, 0.0>, <0.0, 0.25>>");
   EXPECT_NE(f.value("z").find("singular"), std::string::npos) << f.value("z");  // det = 1·4 - 2·2 = 0
+  EXPECT_EQ(f.value("k"), "<<1.0, -1.0>, <-1.0, 2.0>>");
 }
 
 TEST(Vectors, CarriersHaveExactlyTheShape) {
