@@ -68,11 +68,9 @@ std::string linearUnary(DefScope& s, const Expr& e) {
   if (e.kind == ExprKind::Transpose) return "robochart::linear::transpose(" + v + ")";
   if (e.kind == ExprKind::Inverse) {
     if (!s.exact) return "robochart::linear::inverseNative<" + cppType(s.model, el) + ">(" + v + ")";
-    // as the checker: an inverse of a nat matrix is judged by int's range (vector_values.cpp)
+    // as the checker: integral entries within the range of the element type, core_real's
     std::int64_t lo = 0, hi = 0;
-    sema::Type asInt;
-    asInt.kind = TypeKind::Int;
-    if (!s.bounds.range(el->kind == TypeKind::Nat ? &asInt : el, lo, hi))
+    if (!s.bounds.range(el, lo, hi))
       return unsupported(s, e.range, "inverse with this element type");
     return concat({"robochart::linear::inverseExact(", v, ", INT64_C(", std::to_string(lo), "), INT64_C(",
                    std::to_string(hi), "))"});

@@ -246,12 +246,9 @@ LinearOutcome inverseOf(const ValueDomain& dom, const Value& m, const sema::Type
     }
   }
   if (singular && dom.kind() == DomainKind::Concrete) return fail("inverse of a singular matrix");
-  // An inverse has negative entries even when its operand's do not (a literal's elements are
-  // nat): a nat element type is checked as int.
+  // The type checker types an inverse as a matrix of reals; in the finite domain those are the
+  // integers of core_real.
   const sema::Type* el = elementType(result);
-  sema::Type asInt;
-  asInt.kind = sema::TypeKind::Int;
-  if (el && el->kind == sema::TypeKind::Nat) el = &asInt;
   std::vector<Value> rows;
   for (std::size_t i = 0; i < n && !singular; ++i) {
     std::vector<Value> entries;

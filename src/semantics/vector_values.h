@@ -72,10 +72,11 @@ LinearOutcome linearArith(const ValueDomain& dom, int op, const Value& a, const 
 LinearOutcome linearNeg(const ValueDomain& dom, const Value& v, const sema::Type* result, Value& out);
 // transpose(m); a vector is a one-row matrix, so its transpose is a column (typecheck_expr).
 Value transposeOf(const Value& v, const sema::Type* operand);
-// inverse(m) of a square matrix, by Gauss–Jordan elimination. In the concrete domain the
-// entries are reals and a singular matrix is an Error. In the finite domain (integer values)
-// an inverse whose entries are not all integers of the element type — or a singular matrix —
-// saturates: the result stays the operand, as a scalar operation that leaves its type does.
+// inverse(m) of a square matrix, by Gauss–Jordan elimination; `result` is its type, a matrix
+// of reals. In the concrete domain the entries are reals and a singular matrix is an Error. In
+// the finite domain (integer values) an inverse whose entries are not all integers of core_real
+// — or a singular matrix — saturates: the result stays the operand, as a scalar operation that
+// leaves its type does.
 LinearOutcome inverseOf(const ValueDomain& dom, const Value& m, const sema::Type* result, Value& out);
 
 }  // namespace rc::semantics
