@@ -51,6 +51,17 @@ TEST(VectorSystem, OutputsInputsAndElementAssignment) {
   EXPECT_EQ(inputs, 2u);
 }
 
+TEST(VectorSystem, TimedTheSameValuesWithTockBetweenInputs) {
+  // Timed: the same values; an output waits for the environment (time may pass before it), and
+  // so does the input, so <vout, mout, tock, bin.in.<true, true>, dout, vout> is a trace.
+  auto b = build(kModel, "P::S", true, {{"core_int", "{ -5..5}"}});
+  ASSERT_TRUE(b.system) << b.errors;
+  Set t = traces(*b.system, 6);
+  EXPECT_TRUE(t.count("P::S::vout.out.<2, 3>, P::S::mout.out.<<1, 0>, <1, 1>>, tock, P::S::bin.in.<true, true>, "
+                      "P::S::dout.out.5, P::S::vout.out.<1, 2>"));
+  EXPECT_TRUE(t.count("tock, P::S::vout.out.<2, 3>")) << "an output waits for the environment";
+}
+
 TEST(VectorSystem, SaturatedElementsStayTheLeftOperand) {
   // core_int = {-2..2}: v + [|1, 1|] = <1+1, 2+1> = <2, 2> (3 leaves the type: stays 2).
   auto b = build(kModel, "P::S", false, {{"core_int", "{ -2..2}"}});
