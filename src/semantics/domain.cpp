@@ -14,13 +14,14 @@
 // Every carrier is sorted by `compare`, so indexInCarrier is a binary search. In the concrete
 // domain numbers and strings have no carrier; types built only from finite leaves still do.
 #include "semantics/domain.h"
-#include "semantics/vector_values.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
 #include <unordered_map>
+
+#include "semantics/vector_values.h"
 
 namespace rc::semantics {
 
@@ -379,7 +380,7 @@ bool ValueDomain::contains(const sema::Type* type, const Value& v) const {
     case TypeKind::Matrix: {
       if (!hasShape(v, type)) return false;
       bool all = true;
-      forEachElement(const_cast<Value&>(v), type, [&](Value& e) { all = all && contains(type->args[0], e); });
+      forEachElement(v, type, [&](const Value& e) { all = all && contains(type->args[0], e); });
       return all;
     }
     case TypeKind::Product:

@@ -37,15 +37,16 @@ inline bool hasShape(const Value& v, const sema::Type* t) {
   return true;
 }
 
-// Calls f(element&) on every element of a vector, or of every row of a matrix, that has the
-// right nesting (a value of another shape is left alone: membership rejects it).
-template <class F> void forEachElement(Value& v, const sema::Type* t, F f) {
+// Calls f(element) on every element of a vector, or of every row of a matrix, that has the
+// right nesting (a value of another shape is left alone: membership rejects it). V is Value or
+// const Value.
+template <class V, class F> void forEachElement(V& v, const sema::Type* t, F f) {
   if (v.kind != ValueKind::Seq) return;
-  for (Value& e : v.elems) {
+  for (auto& e : v.elems) {
     if (t->kind == sema::TypeKind::Vector) {
       f(e);
     } else if (e.kind == ValueKind::Seq) {
-      for (Value& x : e.elems) f(x);
+      for (auto& x : e.elems) f(x);
     }
   }
 }
