@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "sema/driver.h"
 #include "sema/project.h"
+#include "common/json_text.h"
 
 namespace rc::cli {
 
@@ -27,7 +28,7 @@ int checkOne(const CheckOptions& opt, const std::vector<std::string>& paths, con
   auto project = sema::checkPaths(paths);
   if (!project->ioErrors.empty()) {
     for (const auto& e : project->ioErrors) fmt::print(stderr, "robochart: error: {}\n", e);
-    *json = failureJson(project->ioErrors.front()).dump();
+    *json = jsonText(failureJson(project->ioErrors.front()));
     return kExitUsage;
   }
   size_t files = 0;
@@ -39,7 +40,7 @@ int checkOne(const CheckOptions& opt, const std::vector<std::string>& paths, con
         "no model files (.rct, .assertions) found in {}; nothing was checked (pass --allow-empty to accept "
         "an empty project)",
         fmt::join(paths, ", "));
-    *json = failureJson(message).dump();
+    *json = jsonText(failureJson(message));
     fmt::print(stderr, "robochart check: error: {}\n", message);
     return kExitUsage;
   }
@@ -100,7 +101,7 @@ int runCheck(const CheckOptions& opt) {
   if (opt.format == "json") {
     all["errors"] = errors;
     all["warnings"] = warnings;
-    std::cout << all.dump() << "\n";
+    std::cout << jsonText(all) << "\n";
   } else {
     fmt::print(stderr, "{} projects checked: {} passed, {} failed\n", projects.size(), projects.size() - failed,
                failed);

@@ -21,6 +21,7 @@
 #include "sema/suggest.h"
 #include "semantics/replay.h"
 #include "syntax/diagnostics.h"
+#include "common/json_text.h"
 
 namespace rc::cli {
 
@@ -41,7 +42,7 @@ bool gJson = false;  // --format json: a failure prints a JSON object too
 
 int fail(const std::string& message, int status) {
   fmt::print(stderr, "robochart conform: error: {}\n", terminalSafe(message));
-  if (gJson) std::cout << failureJson(message).dump() << "\n";
+  if (gJson) std::cout << jsonText(failureJson(message)) << "\n";
   return status;
 }
 
@@ -144,7 +145,7 @@ int runConform(const ConformOptions& opt) {
       j["allowedInputs"] = r.allowedInputs;
       j["configuration"] = configurationJson(r.configuration);
     }
-    std::cout << j.dump(2) << "\n";
+    std::cout << jsonText(j, 2) << "\n";
     return r.conforms ? kExitOk : kExitModelErrors;
   }
   if (r.conforms) {

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "common/json_text.h"
 
 namespace {
 
@@ -39,14 +40,14 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int status = app.exit(e);
-    if (status != 0 && wantsJson(argc, argv)) std::cout << rc::cli::failureJson(e.what()).dump() << "\n";
+    if (status != 0 && wantsJson(argc, argv)) std::cout << rc::jsonText(rc::cli::failureJson(e.what())) << "\n";
     return status == 0 ? 0 : rc::cli::kExitUsage;
   }
   try {
     return run ? run() : rc::cli::kExitUsage;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "robochart: internal error: %s\n", e.what());
-    if (wantsJson(argc, argv)) std::cout << rc::cli::failureJson(std::string("internal error: ") + e.what()).dump() << "\n";
+    if (wantsJson(argc, argv)) std::cout << rc::jsonText(rc::cli::failureJson(std::string("internal error: ") + e.what())) << "\n";
     return 3;
   }
 }

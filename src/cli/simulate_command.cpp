@@ -32,6 +32,7 @@
 #include "semantics/replay.h"
 #include "sim/scenario.h"
 #include "syntax/diagnostics.h"
+#include "common/json_text.h"
 
 namespace fs = std::filesystem;
 
@@ -221,7 +222,7 @@ bool runTrials(TrialContext& t) {
     const fs::path dir = t.out / "trials" / fmt::format("seed-{}", seed);
     std::error_code ec;
     fs::create_directories(dir, ec);
-    std::ofstream(dir / "scenario.json") << scenario.dump(2) << "\n";
+    std::ofstream(dir / "scenario.json") << jsonText(scenario, 2) << "\n";
     const int cycles = scenario.value("duration", 600);
     const int status = runController(t.program, dir / "scenario.json", dir, cycles, true, {seed, t.opt.trials});
     if (stoppedByUser(status)) {

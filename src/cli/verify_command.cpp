@@ -18,6 +18,7 @@
 #include "cli/verify_report.h"
 #include "sema/project.h"
 #include "syntax/diagnostics.h"
+#include "common/json_text.h"
 
 namespace rc::cli {
 
@@ -44,7 +45,7 @@ int usage(const std::string& message, bool json) {
   if (json) {
     auto out = renderJsonReport({}, 0.0);
     out["error"] = message;
-    std::cout << out.dump(2) << "\n";
+    std::cout << jsonText(out, 2) << "\n";
   }
   return kExitUsage;
 }
@@ -147,7 +148,7 @@ int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
     const nlohmann::ordered_json report = renderJsonReport(results, seconds);
     for (auto it = report.begin(); it != report.end(); ++it) (*jsonOut)[it.key()] = it.value();
   } else if (json) {
-    std::cout << renderJsonReport(results, seconds).dump(2) << "\n";
+    std::cout << jsonText(renderJsonReport(results, seconds), 2) << "\n";
   } else {
     std::cout << terminalSafe(renderTextReport(results, seconds));  // messages quote csp text
   }
@@ -204,7 +205,7 @@ int runVerify(const VerifyOptions& opt) {
     worst = std::max(worst, status);
     if (json) all["projects"].push_back(std::move(one));
   }
-  if (json) std::cout << all.dump(2) << "\n";
+  if (json) std::cout << jsonText(all, 2) << "\n";
   return printJUnit(worst);
 }
 

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "verify/target.h"
 #include "sema/project.h"
+#include "common/json_text.h"
 
 namespace rc::cli {
 
@@ -39,9 +40,8 @@ std::unique_ptr<sema::Project> loadProjectForChecking(const std::vector<std::str
       fmt::print(stderr, "robochart: error: the paths hold {} projects (folders with a .project file); {}:{}\n",
                  split.size(), why, names);
       if (json && !jsonOut)
-        std::cout << failureJson(fmt::format("the paths hold {} projects (folders with a .project file); {}",
-                                             split.size(), why))
-                         .dump()
+        std::cout << jsonText(failureJson(fmt::format("the paths hold {} projects (folders with a .project file); {}",
+                                                      split.size(), why)))
                   << "\n";
       return nullptr;
     }
@@ -53,8 +53,8 @@ std::unique_ptr<sema::Project> loadProjectForChecking(const std::vector<std::str
   if (!project->ioErrors.empty()) {
     for (const auto& e : project->ioErrors) fmt::print(stderr, "robochart: error: {}\n", e);
     if (json) {
-      if (jsonOut) *jsonOut = failureJson(project->ioErrors.front()).dump();
-      else std::cout << failureJson(project->ioErrors.front()).dump() << "\n";
+      if (jsonOut) *jsonOut = jsonText(failureJson(project->ioErrors.front()));
+      else std::cout << jsonText(failureJson(project->ioErrors.front())) << "\n";
     }
     return nullptr;
   }

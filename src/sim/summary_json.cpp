@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/run_outputs.h"
+#include "common/json_text.h"
 
 namespace rc::sim {
 
@@ -76,7 +77,7 @@ std::string summaryJson(const Simulation& simulation) {
     robots.push_back(robot);
   }
   summary["robots"] = robots;
-  return summary.dump(2) + "\n";
+  return jsonText(summary, 2) + "\n";
 }
 
 }  // namespace rc::sim

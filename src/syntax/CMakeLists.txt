@@ -1,1 +1,1 @@
-rc_library(syntax DEPS fmt::fmt nlohmann_json::nlohmann_json)
+rc_library(syntax DEPS rc_common fmt::fmt nlohmann_json::nlohmann_json)

@@ -4,6 +4,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "common/json_text.h"
+#include "common/unsafe_characters.h"
+
 namespace rc {
 
 Diagnostic& DiagnosticEngine::error(std::string code, SourceRange range, std::string message) {
@@ -33,29 +36,14 @@ namespace {
 
 const char* severityName(Severity s) { return s == Severity::Error ? "error" : "warning"; }
 
-// The length of the UTF-8 sequence at the start of `s`, or 0 when it is not one.
-size_t utf8Length(std::string_view s) {
-  auto b = [&](size_t i) { return static_cast<unsigned char>(s[i]); };
-  unsigned char c = b(0);
-  size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
-  if (n == 0 || n > s.size()) return 0;
-  for (size_t i = 1; i < n; ++i)
-    if ((b(i) & 0xc0) != 0x80) return 0;
-  return n;
-}
-
 // The escape of the character (or byte) at the start of `s`, of `len` bytes; empty when it
-// prints as it is.
+// prints as it is. Which characters are escaped is common/unsafe_characters.h's to say.
 std::string escapeOf(std::string_view s, size_t len) {
   unsigned char c = static_cast<unsigned char>(s[0]);
   if (len == 0) return fmt::format("\\x{:02x}", c);
-  if (len == 1) return (c < 0x20 && c != '\t' && c != '\n') || c == 0x7f ? fmt::format("\\x{:02x}", c) : "";
-  uint32_t cp = 0;
-  if (len == 2) cp = (c & 0x1fu) << 6 | (static_cast<unsigned char>(s[1]) & 0x3fu);
-  if (len == 3)
-    cp = (c & 0x0fu) << 12 | (static_cast<unsigned char>(s[1]) & 0x3fu) << 6 | (static_cast<unsigned char>(s[2]) & 0x3fu);
-  bool unsafe = (cp >= 0x80 && cp <= 0x9f) || (cp >= 0x202a && cp <= 0x202e) || (cp >= 0x2066 && cp <= 0x2069);
-  return unsafe ? fmt::format("\\u{:04x}", cp) : "";
+  uint32_t cp = utf8CodePoint(s, len);
+  if (!isUnsafeCodePoint(cp)) return "";
+  return len == 1 ? fmt::format("\\x{:02x}", c) : fmt::format("\\u{:04x}", cp);
 }
 
 // Appends "path:line:col: " for a valid range.
@@ -77,7 +65,7 @@ std::string excerpt(const SourceManager& sm, SourceRange r) {
   std::string shown, caret;
   size_t i = 0;
   for (; i < line.size() && i < 400;) {
-    size_t len = utf8Length(line.substr(i));
+    size_t len = utf8SequenceLength(line.substr(i));
     std::string esc = escapeOf(line.substr(i), len);
     size_t step = len == 0 ? 1 : len;
     if (!esc.empty()) {
@@ -104,7 +92,7 @@ std::string terminalSafe(std::string_view text) {
   std::string out;
   out.reserve(text.size());
   for (size_t i = 0; i < text.size();) {
-    size_t len = utf8Length(text.substr(i));
+    size_t len = utf8SequenceLength(text.substr(i));
     std::string esc = escapeOf(text.substr(i), len);
     size_t step = len == 0 ? 1 : len;
     if (esc.empty()) out.append(text.substr(i, step));
@@ -167,7 +155,7 @@ std::string renderJson(const SourceManager& sm, const std::vector<Diagnostic>& d
   }
   out["errors"] = errors;
   out["warnings"] = warnings;
-  return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  return jsonText(out, 2);
 }
 
 }  // namespace rc

@@ -49,7 +49,7 @@ class DiagnosticEngine {
 std::string renderText(const SourceManager& sm, const Diagnostic& d, bool color = false);
 
 // `text` safe to print on a terminal: control characters (C0 but tab and line break, DEL, C1),
-// the bidirectional overrides and isolates (U+202A–U+202E, U+2066–U+2069) and bytes that are
+// the bidirectional marks, overrides and isolates (common/unsafe_characters.h) and bytes that are
 // not UTF-8 are written as escapes (`\x1b`, `\u202e`); everything else is kept. renderText
 // applies it to everything it prints that comes from a model or a path.
 std::string terminalSafe(std::string_view text);

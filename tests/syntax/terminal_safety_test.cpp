@@ -18,6 +18,8 @@ TEST(TerminalSafety, ControlCharactersAreEscaped) {
   EXPECT_EQ(rc::terminalSafe("lre \xe2\x80\xaa fsi \xe2\x81\xa8"), "lre \\u202a fsi \\u2068");
   EXPECT_EQ(rc::terminalSafe("pdi \xe2\x81\xa9"), "pdi \\u2069");
   EXPECT_EQ(rc::terminalSafe("bad \xff\xc3"), "bad \\xff\\xc3");                  // not UTF-8
+  // The invisible direction marks: left-to-right, right-to-left, Arabic letter mark.
+  EXPECT_EQ(rc::terminalSafe("lrm\xe2\x80\x8e rlm\xe2\x80\x8f alm\xd8\x9c"), "lrm\\u200e rlm\\u200f alm\\u061c");
 }
 
 TEST(TerminalSafety, OrdinaryTextIsKept) {
