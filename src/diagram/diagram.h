@@ -77,6 +77,12 @@ struct Graph {
   std::vector<SideSection> side;
 };
 
+// Composite states are drawn around their children down to this depth; a composite deeper
+// than that is drawn as a plain state with a line saying what it holds. Graphviz's time on
+// nested clusters grows much faster than their depth (45 levels: 12 s, 60: minutes), and no
+// one reads a picture 16 levels deep.
+inline constexpr int kMaxDrawnNesting = 16;
+
 Graph buildGraph(const sema::Model& model, const Element& element);
 
 // ---------------------------------------------------------------------------------------------

@@ -154,7 +154,8 @@ class GraphBuilder {
     }
   }
 
-  void nodesOf(const ContainerDecl& container, int parent) {
+  // The states and junctions of `container`, which is `depth` composites deep.
+  void nodesOf(const ContainerDecl& container, int parent, int depth = 0) {
     for (const auto& ip : container.items) {
       const Item& i = *ip;
       if (!isNode(i)) continue;
@@ -188,10 +189,16 @@ class GraphBuilder {
         n.tooltip = full;
         for (const auto& sp : s->items)
           if (isNode(*sp)) n.composite = true;
+        if (n.composite && depth >= kMaxDrawnNesting) {
+          // Too deep to draw its inside (diagram.h); its transitions inside are left out too.
+          n.composite = false;
+          n.lines.push_back("(states inside not drawn: nested more than " + std::to_string(kMaxDrawnNesting) +
+                            " deep)");
+        }
       }
       int index = add(std::move(n));
       nodeOf_[&d] = index;
-      if (s && g_.nodes[index].composite) nodesOf(*s, index);
+      if (s && g_.nodes[index].composite) nodesOf(*s, index, depth + 1);
     }
   }
 

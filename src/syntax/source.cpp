@@ -1,6 +1,8 @@
 #include "syntax/source.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
@@ -21,7 +23,15 @@ FileId SourceManager::addBuffer(std::string path, std::string text) {
 FileId SourceManager::addFile(const std::string& path, std::string* error) {
   struct stat st {};
   if (stat(path.c_str(), &st) != 0) {
-    if (error) *error = "no such file or folder";
+    // Say why, as the project walk does (sema/project.cpp): a path inside an unreadable folder or
+    // through a link loop exists, and "no such file" would send the user looking for a typo.
+    const int why = errno;
+    if (error)
+      *error = why == EACCES   ? "cannot be read (permission denied on a folder of its path)"
+               : why == ELOOP   ? "symbolic link loop (a link that leads back to itself)"
+               : why == ENOTDIR ? "no such file or folder (a part of the path is a file, not a folder)"
+               : why == ENOENT  ? "no such file or folder"
+                                : std::string("cannot be read (") + std::strerror(why) + ")";
     return kNoFile;
   }
   if (S_ISDIR(st.st_mode)) {
