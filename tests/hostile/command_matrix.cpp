@@ -28,8 +28,7 @@ std::vector<Invocation> everyCommand(const HostileCase& c, const CaseFolders& f,
   const std::string script = (f.inputs / "animate.txt").string();
   const std::string scenario = (f.inputs / "scenario.json").string();
   std::ofstream(trace) << c.trace;
-  // Take the first choice twice, print the trace, undo, restart, take a bad number, quit.
-  std::ofstream(script) << "1\n1\nt\nu\nr\n99\nq\n";
+  std::ofstream(script) << c.animateScript;
   std::ofstream(scenario) << "{\"duration\": 5}\n";
 
   const std::string project = c.path.empty() ? f.project.string()

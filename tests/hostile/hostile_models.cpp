@@ -153,6 +153,65 @@ std::vector<HostileCase> hostileCases(bool full) {
     cases.push_back(std::move(c));
   }
 
+  // Definitions that lead back to themselves: an operation that calls itself, junctions in a
+  // loop without a trigger, constants and functions defined by themselves, unguarded CSP.
+  {
+    HostileCase c;
+    c.name = "recursive_operation";
+    c.files = {{"m.rct", "interface OpsDef { Rec() }\n"
+                         "operation Rec() {\n  requires OpsDef\n  initial i0\n  final f0\n"
+                         "  transition t0 { from i0 to f0 action Rec() }\n}\n"
+                         "stm S {\n  requires OpsDef\n  initial i\n  state A { entry Rec() }\n"
+                         "  transition t { from i to A }\n}\n"
+                         "controller C { opref r = Rec sref s = S }\nrobotic platform P { }\n"
+                         "module M { rref p = P cref c = C }\n"},
+               {"m.assertions", "assertion a : C is deadlock-free\nassertion b : M is deadlock-free\n"}};
+    c.target = "C";
+    cases.push_back(std::move(c));
+  }
+  cases.push_back(machineCase("junction_cycle", "",
+                              "  var x : int\n  initial i\n  junction j1\n  junction j2\n  state A { }\n"
+                              "  transition t { from i to j1 }\n  transition u { from j1 to j2 action x = 1 }\n"
+                              "  transition v { from j2 to j1 }\n  transition w { from j2 to A condition x > 5 }\n"));
+  cases.push_back(machineCase("self_referential_constants", "",
+                              "  const c : int = c + 1\n  const d : int = e\n  const e : int = d\n  var x : int\n"
+                              "  initial i\n  state A { entry x = c + d }\n  transition t { from i to A }\n"));
+  cases.push_back(machineCase("recursive_function",
+                              "function f(n : int) : int {\n  postcondition result == f(n + 1)\n}\n",
+                              "  var x : int\n  initial i\n  state A { entry x = f(0) }\n  transition t { from i to A }\n"));
+  {
+    HostileCase c = entryCase("unguarded_csp_recursion", "x = 1");
+    c.files[1].second += "csp P csp-begin\nchannel a\nf(n) = f(n + 1)\nP = P\nQ = Q [] a -> Q\n"
+                         "R = if f(0) == 0 then STOP else STOP\nassert P :[deadlock free]\n"
+                         "assert Q :[deadlock free]\nassert R :[deadlock free]\ncsp-end\n";
+    cases.push_back(std::move(c));
+  }
+  {
+    // Bounds far too large to build, given where the user gives them.
+    HostileCase c = machineCase("huge_bounds", "interface I { event e : int }\n",
+                                "  uses I\n  var x : int\n  initial i\n  state A { }\n  transition t { from i to A }\n"
+                                "  transition u { from A to A trigger e ? x }\n");
+    c.files[1].second += "csp B csp-begin\nnametype core_int = { -1000000000..1000000000}\ncsp-end\n";
+    cases.push_back(std::move(c));
+  }
+  cases.push_back(machineCase("division_by_zero", "",
+                              "  var x : int\n  var r : real\n  initial i\n  state A { entry r = 1 / 0 ; x = 1 % 0 ; "
+                              "r = (x - x) / (x - x) }\n  transition t { from i to A }\n"));
+
+  // Input files as hostile as the models: a trace and an animate script of garbage, huge
+  // numbers, control characters and a very long line.
+  {
+    HostileCase c = machineCase("hostile_inputs", "interface I { event e : int }\n",
+                                "  uses I\n  var x : int\n  initial i\n  state A { }\n  transition t { from i to A }\n"
+                                "  transition u { from A to A trigger e ? x }\n");
+    c.trace = "tock\ne.in.99999999999999999999999\ne.in.nan\n\x1b[2J\xe2\x80\xae\n" + garbage(2000) + "\n" +
+              std::string(1 << 16, 'e') + "\n";
+    c.target = "S";
+    c.animateScript = "99999999999999999999\n-1\n0\n1e9\n\x1b[2J\xe2\x80\xae\n" + garbage(500) + "\n" +
+                      std::string(1 << 16, '1') + "\nq\n";
+    cases.push_back(std::move(c));
+  }
+
   // Text a terminal would act on: in strings and comments (a valid model), and in names (not).
   cases.push_back(machineCase("controls_in_strings_and_comments", "// \x1b[2J" + kBidiAndControls + "\n",
                               "  var s : string = \"x" + kBidiAndControls + "y\"\n  /* " + kBidiAndControls +

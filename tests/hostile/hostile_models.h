@@ -22,6 +22,8 @@ struct HostileCase {
   std::string target = "S";  // for explore, animate, conform
   std::string module = "M";  // for generate, simulate
   std::string trace = "tock\ntock\n";
+  // animate's stdin: take the first choice twice, print the trace, undo, restart, a bad number.
+  std::string animateScript = "1\n1\nt\nu\nr\n99\nq\n";
   // Run after the files are written (chmod 000); `asNobody` when it needs a user without
   // root's way past permissions.
   std::function<void(const std::filesystem::path&)> prepare;

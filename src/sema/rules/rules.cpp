@@ -31,6 +31,7 @@ void checkWellFormedness(const Model& model, DiagnosticEngine& diags) {
   rules::checkConnections(model, report);
   rules::checkAssertionFiles(model, report);
   rules::checkTypes(model, report);
+  rules::checkConstants(model, report);
 }
 
 }  // namespace rc::sema

@@ -21,5 +21,6 @@ void checkCalls(const Model& model, Reporter& report);        // D: STM8–STM10
 void checkConnections(const Model& model, Reporter& report);  // E: connections.cpp
 void checkAssertionFiles(const Model& model, Reporter& report);  // I: assertions.cpp
 void checkTypes(const Model& model, Reporter& report);        // F: RecordCycle (types.cpp)
+void checkConstants(const Model& model, Reporter& report);    // F: ConstCycle (constants.cpp)
 
 }  // namespace rc::sema::rules
