@@ -85,10 +85,16 @@ int runDiagram(const DiagramOptions& opt) {
     return fail(fmt::format("cannot write to the output folder '{}'{}", opt.output, ec ? ": " + ec.message() : ""),
                 kExitUsage);
   }
-  size_t written = 0;
+  size_t written = 0, tooLarge = 0;
   for (const auto& e : elements) {
     diagram::Graph graph = diagram::buildGraph(project->model, e);
     diagram::Layout layout = diagram::layoutGraph(graph);
+    if (layout.tooLarge) {
+      // The other elements are still drawn; the exit status says that one is missing.
+      fmt::print(stderr, "robochart diagram: error: {}: {}; not drawn\n", e.qualifiedName, layout.error);
+      ++tooLarge;
+      continue;
+    }
     if (!layout.error.empty()) return fail(e.qualifiedName + ": " + layout.error, kExitUsage);
     std::string svg = diagram::renderSvg(graph, layout);
     fs::path file = dir / e.fileName;
@@ -99,8 +105,9 @@ int runDiagram(const DiagramOptions& opt) {
     fmt::print("{}\n", file.string());
     ++written;
   }
-  fmt::print(stderr, "drew {} diagram{} in {}\n", written, written == 1 ? "" : "s", opt.output);
-  return kExitOk;
+  fmt::print(stderr, "drew {} diagram{} in {}{}\n", written, written == 1 ? "" : "s", opt.output,
+             tooLarge ? fmt::format("; {} too large to draw", tooLarge) : "");
+  return tooLarge ? kExitModelErrors : kExitOk;
 }
 
 }  // namespace

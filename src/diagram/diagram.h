@@ -117,7 +117,13 @@ struct Layout {
   std::vector<EdgeLayout> edges; // per Graph edge
   Box side;                      // the side box (w = 0 when there is nothing to list)
   std::string error;             // not empty when Graphviz could not lay the graph out
+  bool tooLarge = false;         // the error is kMaxDrawnItems: the element was not laid out
 };
+
+// The most nodes and edges one picture lays out. Graphviz's time and memory grow much faster
+// than the graph (a ring of 8,000 states: 5 s; of 40,000: out of memory past 2 GiB after three
+// minutes, then a crash); a larger element is not drawn, with an error saying so.
+inline constexpr size_t kMaxDrawnItems = 10000;
 
 Layout layoutGraph(const Graph& graph);
 

@@ -127,6 +127,14 @@ Point EdgeLayout::end() const {
 }
 
 Layout layoutGraph(const Graph& graph) {
+  if (graph.nodes.size() + graph.edges.size() > kMaxDrawnItems) {
+    Layout tooLarge;
+    tooLarge.tooLarge = true;
+    tooLarge.error = "too large to draw: " + std::to_string(graph.nodes.size()) + " states, junctions or blocks and " +
+                     std::to_string(graph.edges.size()) + " transitions or connections, more than " +
+                     std::to_string(kMaxDrawnItems) + " in all";
+    return tooLarge;
+  }
   GVC_t* gvc = context();
   Agraph_t* g = agopen(const_cast<char*>("diagram"), Agdirected, nullptr);
   set(g, "compound", "true");

@@ -36,7 +36,7 @@ std::string head(const std::string& text, size_t n = 600) {
 
 std::string problemWith(const Invocation& inv, const ChildOutcome& o) {
   std::string what;
-  if (!o.started) what = "could not be started";
+  if (!o.started) what = "could not be started (" + o.startError + ")";
   else if (o.overMemory) what = "went past the memory limit";
   else if (o.timedOut) what = "was still running at the time limit (" + std::to_string(o.seconds) + " s)";
   else if (!o.exited) what = "died of signal " + std::to_string(o.signal);

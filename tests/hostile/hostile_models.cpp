@@ -181,9 +181,10 @@ std::vector<HostileCase> hostileCases(bool full) {
                               "  var x : int\n  initial i\n  state A { entry x = f(0) }\n  transition t { from i to A }\n"));
   {
     HostileCase c = entryCase("unguarded_csp_recursion", "x = 1");
-    c.files[1].second += "csp P csp-begin\nchannel a\nf(n) = f(n + 1)\nP = P\nQ = Q [] a -> Q\n"
-                         "R = if f(0) == 0 then STOP else STOP\nassert P :[deadlock free]\n"
-                         "assert Q :[deadlock free]\nassert R :[deadlock free]\ncsp-end\n";
+    c.files[1].second += "csp B csp-begin\nchannel a\nf(n) = f(n + 1)\nP = P\nQ = Q [] a -> Q\n"
+                         "R = if f(0) == 0 then STOP else STOP\nT = T ; a -> STOP\nU = U ||| a -> STOP\n"
+                         "assert P :[deadlock free]\nassert Q :[deadlock free]\nassert R :[deadlock free]\n"
+                         "assert T :[deadlock free]\nassert U :[deadlock free]\nassert P [T= Q\ncsp-end\n";
     cases.push_back(std::move(c));
   }
   {
@@ -247,7 +248,8 @@ std::vector<HostileCase> hostileCases(bool full) {
     HostileCase c = machineCase("long_identifier", "", "  initial i\n  state A { }\n  transition t { from i to A }\n");
     const std::string longName(full ? (1u << 20) : (64u << 10), 'S');
     c.files[0].second.replace(c.files[0].second.find("stm S"), 5, "stm " + longName);
-    c.target = longName;
+    // Named through its module: one argument of more than 128 KiB cannot be passed to a program.
+    c.target = "M";
     cases.push_back(std::move(c));
   }
   {

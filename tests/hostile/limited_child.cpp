@@ -7,7 +7,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <thread>
@@ -55,13 +57,26 @@ unsigned long long residentBytes(pid_t pid) {
 }
 
 // In the child, between fork and exec: only async-signal-safe calls, and _exit on failure.
+// In the child: errno to the parent through `fd`, then exit.
+[[noreturn]] void failAndExit(int fd) {
+  int e = errno;
+  if (::write(fd, &e, sizeof e) < 0) {
+    // nothing more to do: the parent then sees exit 127
+  }
+  ::_exit(127);
+}
+
+// `failed` is the write end of a close-on-exec pipe: the errno of a failed set-up or exec goes
+// there, so that the parent can tell "could not run it" from the command's own exit status.
 [[noreturn]] void becomeCommand(const std::vector<char*>& args, const std::vector<char*>& envp, const char* in,
-                                const char* out, const char* err, const ChildLimits& limits, bool limitAddressSpace) {
+                                const char* out, const char* err, const ChildLimits& limits, bool limitAddressSpace,
+                                int failed) {
+  auto die = [failed] { failAndExit(failed); };
   ::setpgid(0, 0);
   int fdIn = ::open(in, O_RDONLY);
   int fdOut = ::open(out, O_WRONLY | O_CREAT | O_TRUNC, 0644);
   int fdErr = ::open(err, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fdIn < 0 || fdOut < 0 || fdErr < 0) ::_exit(125);
+  if (fdIn < 0 || fdOut < 0 || fdErr < 0) die();
   ::dup2(fdIn, 0);
   ::dup2(fdOut, 1);
   ::dup2(fdErr, 2);
@@ -72,10 +87,10 @@ unsigned long long residentBytes(pid_t pid) {
     ::setrlimit(RLIMIT_AS, &as);
   }
   if (limits.asNobody) {
-    if (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(126);
+    if (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0) die();
   }
   ::execve(args[0], args.data(), envp.data());
-  ::_exit(127);
+  failAndExit(failed);
 }
 
 }  // namespace
@@ -100,11 +115,22 @@ ChildOutcome runLimited(const std::vector<std::string>& argv, const std::string&
 
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  int failedPipe[2];
+  if (::pipe2(failedPipe, O_CLOEXEC) != 0) return o;
   pid_t pid = ::fork();
   if (pid < 0) return o;
-  if (pid == 0) becomeCommand(args, envp, inPath.c_str(), outPath.c_str(), errPath.c_str(), limits, limitAddressSpace);
+  if (pid == 0) {
+    ::close(failedPipe[0]);
+    becomeCommand(args, envp, inPath.c_str(), outPath.c_str(), errPath.c_str(), limits, limitAddressSpace,
+                  failedPipe[1]);
+  }
   ::setpgid(pid, pid);  // also here, so the group exists before we might signal it
-  o.started = true;
+  ::close(failedPipe[1]);
+  int childErrno = 0;
+  const bool setUpFailed = ::read(failedPipe[0], &childErrno, sizeof childErrno) == sizeof childErrno;
+  ::close(failedPipe[0]);
+  o.started = !setUpFailed;
+  if (setUpFailed) o.startError = std::strerror(childErrno);
 
   int raw = 0;
   double stopAt = limits.wallSeconds;  // first SIGTERM, then SIGKILL a few seconds later

@@ -22,6 +22,7 @@ struct ChildLimits {
 
 struct ChildOutcome {
   bool started = false;
+  std::string startError;    // why it could not be started (execve's error)
   bool exited = false;       // ended by exit(), not by a signal
   int status = -1;           // its exit status when exited
   int signal = 0;            // the signal that killed it otherwise

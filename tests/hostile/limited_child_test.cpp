@@ -55,6 +55,19 @@ TEST(LimitedChild, EachDefectIsAProblem) {
   EXPECT_NE(problemOf("printf '\\033[2J'").find("U+001B"), std::string::npos);
 }
 
+TEST(LimitedChild, AProgramThatCannotBeRunIsNotAnExitStatus) {
+  Scratch s;
+  ChildLimits limits;
+  auto o = runLimited({"/nonexistent-program"}, "", s.dir, limits);
+  EXPECT_FALSE(o.started);
+  Invocation inv;
+  inv.label = "missing";
+  EXPECT_NE(problemWith(inv, o).find("could not be started (No such file or directory)"), std::string::npos);
+  // An argument longer than the kernel takes (128 KiB) fails the same way, not as exit 127.
+  auto big = runLimited({"/bin/true", std::string(200000, 'x')}, "", s.dir, limits);
+  EXPECT_FALSE(big.started);
+}
+
 TEST(LimitedChild, AHangIsStoppedAtTheTimeLimit) {
   Scratch s;
   // Ignores SIGTERM: stopped by SIGKILL a few seconds after the limit, with its whole group.
