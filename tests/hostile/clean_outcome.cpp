@@ -41,6 +41,11 @@ std::string problemWith(const Invocation& inv, const ChildOutcome& o) {
   else if (o.timedOut) what = "was still running at the time limit (" + std::to_string(o.seconds) + " s)";
   else if (!o.exited) what = "died of signal " + std::to_string(o.signal);
   else if (o.status == 3 || o.err.find("internal error") != std::string::npos) what = "reported an internal error";
+  // A sanitizer build's report ends the run with exit status 1, which is a documented status:
+  // only its text tells it from a verdict (make test-sanitize runs this suite too).
+  else if (o.err.find("ERROR: AddressSanitizer") != std::string::npos ||
+           o.err.find("ERROR: LeakSanitizer") != std::string::npos || o.err.find(": runtime error: ") != std::string::npos)
+    what = "was stopped by a sanitizer";
   else if (o.status > 2) what = "exited with the undocumented status " + std::to_string(o.status);
   else if (inv.json) {
     auto j = nlohmann::json::parse(o.out, nullptr, false);

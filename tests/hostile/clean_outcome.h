@@ -1,6 +1,7 @@
 // What counts as a clean outcome of a command on hostile input: a diagnostic or a verdict with a
-// documented exit status (0, 1, 2), never a death by signal, an internal error (3), a hang past
-// the time limit, memory past the limit, output a terminal would act on, or missing JSON.
+// documented exit status (0, 1, 2), never a death by signal, an internal error (3), a sanitizer's
+// report, a hang past the time limit, memory past the limit, output a terminal would act on, or
+// missing JSON.
 #pragma once
 
 #include <string>

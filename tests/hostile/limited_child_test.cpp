@@ -50,6 +50,10 @@ TEST(LimitedChild, EachDefectIsAProblem) {
   EXPECT_NE(problemOf("echo 'robochart: internal error: std::bad_alloc' >&2; exit 2").find("internal error"),
             std::string::npos);
   EXPECT_NE(problemOf("exit 4").find("undocumented status 4"), std::string::npos);
+  EXPECT_NE(problemOf("echo '==7==ERROR: AddressSanitizer: heap-buffer-overflow' >&2; exit 1").find("sanitizer"),
+            std::string::npos);
+  EXPECT_NE(problemOf("echo 'a.cpp:3:5: runtime error: signed integer overflow' >&2; exit 1").find("sanitizer"),
+            std::string::npos);
   EXPECT_NE(problemOf("echo 'not json'", true).find("no JSON"), std::string::npos);
   EXPECT_NE(problemOf("printf 'a\\342\\200\\256b' >&2").find("U+202E"), std::string::npos);
   EXPECT_NE(problemOf("printf '\\033[2J'").find("U+001B"), std::string::npos);
