@@ -32,6 +32,16 @@ void addReportCommand(CLI::App& app, Action& run);
 // the shape of `check`'s report, empty, with the reason in "error" (docs/check.md).
 nlohmann::ordered_json failureJson(const std::string& message);
 
+// For options that count (--max-states): CLI11 reads "-1" into an unsigned option as the
+// largest value, so a negative count would silently mean "no limit". Refused instead.
+inline CLI::Validator nonNegativeCount() {
+  return CLI::Validator(
+      [](std::string& value) {
+        return !value.empty() && value.front() == '-' ? "a count cannot be negative (" + value + ")" : std::string();
+      },
+      "");
+}
+
 // Exit statuses shared by the commands (decisions.md §2).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitModelErrors = 1;

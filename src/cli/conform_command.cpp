@@ -213,7 +213,8 @@ void addConformCommand(CLI::App& app, Action& run) {
   cmd->add_option("--format", opt->format, "text (default) or json");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
   cmd->add_option("--max-states", opt->maxStates,
-                  "the most states the model may be in at once while replaying (default 1000000)");
+                  "the most states the model may be in at once while replaying (default 1000000)")
+      ->check(nonNegativeCount());
   cmd->callback([opt, &run] { run = [opt] { return runConform(*opt); }; });
 }
 

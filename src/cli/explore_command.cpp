@@ -111,11 +111,13 @@ void addExploreCommand(CLI::App& app, Action& run) {
   cmd->add_flag("--timed", opt->timed, "the timed (tock-CSP) semantics instead of the untimed one");
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a type bound (core_nat={0..3}) or a constant (Stm::c=2)");
   cmd->add_option("--dot", opt->dotFile, "write the LTS in Graphviz DOT to FILE");
-  cmd->add_option("--max-states", opt->maxStates, "stop after this many states");
+  cmd->add_option("--max-states", opt->maxStates, "stop after this many states")
+      ->check(nonNegativeCount());
   cmd->add_option("--threads", opt->threads, "N: explore with N threads (default: one per core; 1: sequential)")
       ->check(CLI::Range(1u, 1024u, "a thread count from 1 to 1024"));
   cmd->add_option("--min-parallel-batch", opt->minParallelBatch)->group("");  // tests
-  cmd->add_option("--max-dot-states", opt->maxDotStates, "the largest system --dot draws (default 2000)");
+  cmd->add_option("--max-dot-states", opt->maxDotStates, "the largest system --dot draws (default 2000)")
+      ->check(nonNegativeCount());
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
   cmd->callback([opt, &run] { run = [opt] { return runExplore(*opt); }; });
 }

@@ -218,7 +218,8 @@ void addVerifyCommand(CLI::App& app, Action& run) {
   cmd->add_option("--assertions", opt->assertionFiles, "check only these .assertions files (added to the project)");
   cmd->add_option("--format", opt->format, "output format")->check(CLI::IsMember({"text", "json", "junit"}));
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a type bound (core_nat={0..3}) or a constant (Stm::c=2)");
-  cmd->add_option("--max-states", opt->maxStates, "stop a check after this many states (verdict error)");
+  cmd->add_option("--max-states", opt->maxStates, "stop a check after this many states (verdict error)")
+      ->check(nonNegativeCount());
   cmd->add_option("--max-memory", opt->maxMemory, "stop a check before the process's memory exceeds SIZE (2G, 500M)");
   cmd->add_option("--threads", opt->threads,
                   "N: search with N threads (default: one per core; 1: sequential); verdicts, state counts and "
