@@ -2,7 +2,7 @@
 // hostile_models.cpp, each in a child process under a memory and a time limit, and every outcome
 // a clean diagnostic or verdict (clean_outcome.cpp). HostileShort runs the cases at sizes that
 // still cross the tool's limits in the default run; HostileLong at the sizes, in the
-// `hostile_long` ctest (label `long`), and is skipped elsewhere.
+// `hostile_long` ctest (label `long`) only.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -127,14 +127,16 @@ class HostileLong : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(HostileShort, EveryCommandEndsCleanly) { runEveryCommand(caseNamed(GetParam(), false), timeLimit(60)); }
 
-TEST_P(HostileLong, EveryCommandEndsCleanly) {
-  if (!std::getenv("RC_HOSTILE_LONG")) GTEST_SKIP() << "the full-size hostile suite runs in ctest hostile_long";
-  runEveryCommand(caseNamed(GetParam(), true), timeLimit(300));
-}
+// Instantiated only in the ctest hostile_long (RC_HOSTILE_LONG set), so the default run does not
+// list a skipped test per case.
+TEST_P(HostileLong, EveryCommandEndsCleanly) { runEveryCommand(caseNamed(GetParam(), true), timeLimit(300)); }
 
 std::string paramName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 INSTANTIATE_TEST_SUITE_P(Cases, HostileShort, ::testing::ValuesIn(caseNames()), paramName);
-INSTANTIATE_TEST_SUITE_P(Cases, HostileLong, ::testing::ValuesIn(caseNames()), paramName);
+INSTANTIATE_TEST_SUITE_P(Cases, HostileLong,
+                         ::testing::ValuesIn(std::getenv("RC_HOSTILE_LONG") ? caseNames() : std::vector<std::string>{}),
+                         paramName);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(HostileLong);
 
 }  // namespace

@@ -150,7 +150,7 @@ ChildOutcome runLimited(const std::vector<std::string>& argv, const std::string&
       o.timedOut = true;
       ::kill(-pid, terminated ? SIGKILL : SIGTERM);
       terminated = true;
-      stopAt = elapsed() + 5;
+      stopAt = elapsed() + limits.graceSeconds;
     }
     std::this_thread::sleep_for(pause);
     if (pause < std::chrono::milliseconds(20)) pause *= 2;

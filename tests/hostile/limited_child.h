@@ -16,6 +16,7 @@ struct ChildLimits {
   // shadow memory, so there the limit is on resident memory instead (polled).
   unsigned long long memoryBytes = 2ull << 30;
   double wallSeconds = 60;
+  double graceSeconds = 5;  // from SIGTERM at the limit to SIGKILL
   // Run as the user nobody (to make chmod 000 mean something to a test run as root).
   bool asNobody = false;
 };

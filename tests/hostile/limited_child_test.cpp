@@ -22,6 +22,7 @@ ChildOutcome shell(const std::string& script, const Scratch& s, double seconds =
                    unsigned long long memory = 2ull << 30) {
   ChildLimits limits;
   limits.wallSeconds = seconds;
+  limits.graceSeconds = 1;
   limits.memoryBytes = memory;
   return runLimited({"/bin/sh", "-c", script}, "", s.dir, limits);
 }
@@ -74,10 +75,10 @@ TEST(LimitedChild, AProgramThatCannotBeRunIsNotAnExitStatus) {
 
 TEST(LimitedChild, AHangIsStoppedAtTheTimeLimit) {
   Scratch s;
-  // Ignores SIGTERM: stopped by SIGKILL a few seconds after the limit, with its whole group.
+  // Ignores SIGTERM: stopped by SIGKILL a second after the limit, with its whole group.
   auto o = shell("trap '' TERM; sleep 30 & sleep 30; wait", s, 1);
   EXPECT_TRUE(o.timedOut);
-  EXPECT_LT(o.seconds, 15);
+  EXPECT_LT(o.seconds, 10);
   Invocation inv;
   inv.label = "hang";
   EXPECT_NE(problemWith(inv, o).find("time limit"), std::string::npos);
