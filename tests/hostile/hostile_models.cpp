@@ -22,10 +22,10 @@ std::string repeat(const std::string& s, size_t n) {
 // How large each pathology is. Short: past every depth limit (500) yet quick under ASan.
 struct Sizes {
   size_t terms, parens, unary, statements, ifs, nesting, states, literals, eventLiterals, cspOperands, cspParens,
-      garbage;
+      garbage, elements;
 };
-constexpr Sizes kShort{2000, 2000, 2000, 2000, 800, 600, 2000, 2000, 300, 3000, 2000, 4096};
-constexpr Sizes kFull{15000, 10000, 10000, 20000, 5000, 2000, 40000, 100000, 2000, 20000, 10000, 1 << 20};
+constexpr Sizes kShort{2000, 2000, 2000, 2000, 800, 600, 2000, 2000, 300, 3000, 2000, 4096, 2000};
+constexpr Sizes kFull{15000, 10000, 10000, 20000, 5000, 2000, 40000, 100000, 2000, 20000, 10000, 1 << 20, 100000};
 // Just inside the parser's nesting limit (256) and the expression depth limit (500), so that the
 // model reaches every later pass: type checker, semantics, code generator, diagrams, printer.
 constexpr size_t kAllowedNesting = 120, kAllowedTerms = 490;
@@ -126,6 +126,24 @@ std::vector<HostileCase> hostileCases(bool full) {
   cases.push_back(machineCase("enumeration_event", enumeration(n.eventLiterals) + "interface I { event e : Big }\n",
                               "  uses I\n  var c : Big = Big::L1\n  initial i\n  state A { }\n"
                               "  transition t { from i to A }\n  transition u { from A to A trigger e ? c }\n"));
+
+  // Collections written out in full, in the model and in csp blocks.
+  {
+    std::string seq = "<0", set = "{0";
+    for (size_t k = 1; k < n.elements; ++k) seq += ", " + std::to_string(k % 7), set += ", " + std::to_string(k);
+    seq += ">", set += "}";
+    HostileCase c = machineCase("huge_collection_literals", "import sequence_toolkit::*\n",
+                                "  var s : Seq(int) = " + seq + "\n  var t : Set(int) = " + set +
+                                    "\n  var x : int\n  initial i\n  state A { entry x = size(t) }\n"
+                                    "  transition t { from i to A }\n");
+    c.files[1].second += "csp B csp-begin\nchannel c : {0.." + std::to_string(n.elements * 1000) +
+                         "}\nP = c?x -> P\nQ = " + repeat("if true then ", n.cspParens / 4) + "STOP" +
+                         repeat(" else STOP", n.cspParens / 4) + "\nR = " + repeat("let X = ", n.cspParens / 4) +
+                         "STOP" + repeat(" within X", n.cspParens / 4) +
+                         "\nassert P :[deadlock free]\nassert Q :[deadlock free]\nassert R :[deadlock free]\n"
+                         "csp-end\n";
+    cases.push_back(std::move(c));
+  }
 
   // Literals whose default bounds are far too large to build.
   cases.push_back(machineCase("huge_literals", "interface O { event out : nat }\n",
