@@ -7,24 +7,44 @@
 #include <string>
 #include <string_view>
 
+#include "common/unsafe_characters.h"
+
 namespace rc {
 
 // `&`, `<`, `>`, `"` and `'` as entities; control characters other than tab and newline, which
-// XML 1.0 does not allow at all, become spaces.
+// XML 1.0 does not allow at all, become spaces; the other characters of unsafe_characters.h (DEL,
+// C1, the bidirectional controls) become character references (`&#x202E;`): the document means
+// the same, and a JUnit report or an SVG shown in a terminal cannot reorder the text around it.
 inline std::string xmlEscape(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  for (char c : text) {
+  for (size_t i = 0; i < text.size();) {
+    const char c = text[i];
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
       case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') out += ' ';
-        else out += c;
+      default: {
+        if (static_cast<unsigned char>(c) < 0x20) {
+          out += c == '\t' || c == '\n' ? c : ' ';
+          break;
+        }
+        const size_t len = utf8SequenceLength(text.substr(i));
+        const uint32_t cp = len == 0 ? 0 : utf8CodePoint(text.substr(i), len);
+        if (len != 0 && isUnsafeCodePoint(cp)) {
+          const char* hex = "0123456789ABCDEF";
+          out += "&#x";
+          for (int shift = 12; shift >= 0; shift -= 4) out += hex[(cp >> shift) & 0xf];
+          out += ';';
+          i += len;
+          continue;
+        }
+        out += c;
+      }
     }
+    ++i;
   }
   return out;
 }

@@ -56,6 +56,7 @@ std::vector<Invocation> everyCommand(const HostileCase& c, const CaseFolders& f,
   add("check --format json", {"check", "--format", "json", project}, true);
   add("verify", with({"verify", project}, bounded));
   add("verify --format json", with({"verify", "--format", "json", project}, bounded), true);
+  add("verify --format junit", with({"verify", "--format", "junit", project}, bounded));
   add("explore", {"explore", project, "--target", c.target, "--max-states", "20000", "--threads", "2"});
   add("explore --timed", {"explore", project, "--target", c.target, "--timed", "--max-states", "20000", "--threads", "2"});
   add("animate", {"animate", project, "--target", c.target}, false, script);

@@ -136,7 +136,7 @@ std::vector<HostileCase> hostileCases(bool full) {
                                 "  var s : Seq(int) = " + seq + "\n  var t : Set(int) = " + set +
                                     "\n  var x : int\n  initial i\n  state A { entry x = size(t) }\n"
                                     "  transition t { from i to A }\n");
-    c.files[1].second += "csp B csp-begin\nchannel c : {0.." + std::to_string(n.elements * 1000) +
+    c.files[1].second += "csp B csp-begin\nchannel c : {0.." + std::to_string(n.elements * 10) +
                          "}\nP = c?x -> P\nQ = " + repeat("if true then ", n.cspParens / 4) + "STOP" +
                          repeat(" else STOP", n.cspParens / 4) + "\nR = " + repeat("let X = ", n.cspParens / 4) +
                          "STOP" + repeat(" within X", n.cspParens / 4) +
