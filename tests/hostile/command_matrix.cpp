@@ -16,6 +16,7 @@ std::vector<std::string> formatTargets(const HostileCase& c, const CaseFolders& 
     const auto ext = fs::path(name).extension();
     if (ext == ".rct" || ext == ".assertions") out.push_back((f.project / name).string());
   }
+  for (const auto& name : c.alsoFormat) out.push_back((f.project / name).string());
   return out;
 }
 

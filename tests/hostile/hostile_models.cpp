@@ -277,7 +277,22 @@ std::vector<HostileCase> hostileCases(bool full) {
     cases.push_back(std::move(c));
   }
 
-  // Unreadable parts of a project: an I/O error naming them, never a silent pass on the rest.
+  // Model files that are not files: a link to a device, a named pipe (opening it would wait for
+  // a writer for ever), a link loop.
+  {
+    HostileCase c = machineCase("devices_pipes_and_loops", "", "  initial i\n  state A { }\n  transition t { from i to A }\n");
+    c.prepare = [](const fs::path& dir) {
+      fs::create_symlink("/dev/zero", dir / "zero.rct");
+      ::mkfifo((dir / "pipe.rct").c_str(), 0644);
+      fs::create_symlink("loop2.rct", dir / "loop1.rct");
+      fs::create_symlink("loop1.rct", dir / "loop2.rct");
+    };
+    c.forbidden = {"check passed"};
+    c.alsoFormat = {"zero.rct", "pipe.rct", "loop1.rct"};
+    cases.push_back(std::move(c));
+  }
+
+    // Unreadable parts of a project: an I/O error naming them, never a silent pass on the rest.
   {
     HostileCase c = machineCase("unreadable_parts", "", "  initial i\n  state A { }\n  transition t { from i to A }\n");
     c.files.push_back({"locked.rct", "package L\n"});

@@ -77,7 +77,7 @@ void runEveryCommand(const HostileCase& c, double secondsPerRun) {
     if (!o.exited || o.status == 0 || o.status == 126)
       GTEST_SKIP() << "running as root and cannot make a file unreadable to the user nobody: the unreadable "
                       "case needs a non-root user";
-  } else if (c.prepare && ::geteuid() == 0) {
+  } else if (c.needsNonRoot && ::geteuid() == 0) {
     GTEST_SKIP() << "running as root: chmod 000 does not stop root reading; this case needs a non-root user";
   }
 
