@@ -86,8 +86,8 @@ TEST(OversizedDiagram, AMachineTooLargeToLayOutIsNamedNotDrawn) {
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("P::Ring: too large to draw"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("drew 1 diagram in"), std::string::npos) << r.output;
-  EXPECT_TRUE(fs::exists(dir / "out/Small.svg"));
-  EXPECT_FALSE(fs::exists(dir / "out/Ring.svg"));
+  EXPECT_TRUE(fs::exists(dir / "out/P.Small.svg"));
+  EXPECT_FALSE(fs::exists(dir / "out/P.Ring.svg"));
   fs::remove_all(dir);
 }
 
