@@ -627,7 +627,12 @@ std::optional<EvalStatus> Instantiation::valueFromPostconditions(const ast::Func
     if (s == EvalStatus::Ok && applies) s = ev.evaluate(*value, env, out);
     --impl_->functionDepth;
     if (s != EvalStatus::Ok) {
-      if (message) *message = "calling " + function->name.text + " (its postcondition): " + ev.message();
+      // A function that recurses says so once, not once per level (64 levels made a 2 KB message).
+      const std::string calling = "calling " + function->name.text;
+      if (message)
+        *message = ev.message().rfind(calling + " ", 0) == 0 || ev.message().rfind(calling + ":", 0) == 0
+                       ? ev.message()
+                       : calling + " (its postcondition): " + ev.message();
       return s;
     }
     if (applies) {
