@@ -302,6 +302,7 @@ std::vector<HostileCase> hostileCases(bool full) {
       ::chmod((dir / "private").c_str(), 0);
     };
     c.asNobody = ::geteuid() == 0;
+    c.unreadable = "locked.rct";
     c.forbidden = {"no such file", "check passed", "0 assertions"};
     cases.push_back(std::move(c));
   }

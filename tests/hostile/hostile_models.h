@@ -28,7 +28,7 @@ struct HostileCase {
   // root's way past permissions.
   std::function<void(const std::filesystem::path&)> prepare;
   bool asNobody = false;
-  bool needsNonRoot = false;  // chmod-style preparation that root would read past
+  std::string unreadable;  // a file `prepare` makes unreadable: when it is not, the case is skipped
   std::vector<std::string> alsoFormat;  // files `prepare` makes, given to `format` too
   // Text no command may print for this case (a silent pass, a wrong reason).
   std::vector<std::string> forbidden;

@@ -68,17 +68,16 @@ void runEveryCommand(const HostileCase& c, double secondsPerRun) {
     giveToNobody(f.root);
   }
   if (c.prepare) c.prepare(f.project);
-  if (c.asNobody) {
-    // The unreadable parts must be unreadable to the user the commands run as.
+  if (!c.unreadable.empty()) {
+    // The unreadable parts must be unreadable to the user the commands run as (root reads past
+    // chmod 000: then the commands run as nobody, if this process may become nobody).
     ChildLimits probe;
-    probe.asNobody = true;
-    auto o = runLimited({"/bin/sh", "-c", "cat \"$0\" >/dev/null 2>&1", (f.project / "locked.rct").string()}, "",
+    probe.asNobody = c.asNobody;
+    auto o = runLimited({"/bin/sh", "-c", "cat \"$0\" >/dev/null 2>&1", (f.project / c.unreadable).string()}, "",
                         f.root, probe);
-    if (!o.exited || o.status == 0 || o.status == 126)
-      GTEST_SKIP() << "running as root and cannot make a file unreadable to the user nobody: the unreadable "
-                      "case needs a non-root user";
-  } else if (c.needsNonRoot && ::geteuid() == 0) {
-    GTEST_SKIP() << "running as root: chmod 000 does not stop root reading; this case needs a non-root user";
+    if (!o.started || !o.exited || o.status == 0)
+      GTEST_SKIP() << "cannot make a file unreadable to the user the commands run as (root, and no way to run as "
+                      "nobody): this case needs a non-root user";
   }
 
   ChildLimits limits;
