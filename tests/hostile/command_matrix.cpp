@@ -63,8 +63,9 @@ std::vector<Invocation> everyCommand(const HostileCase& c, const CaseFolders& f,
   add("animate", {"animate", project, "--target", c.target}, false, script);
   add("generate", {"generate", project, "--module", c.module, "-o", out("generate")});
   add("generate --types exact", {"generate", project, "--module", c.module, "--types", "exact", "-o", out("generate-exact")});
-  add("conform", {"conform", project, "--target", c.target, "--trace", trace});
-  add("conform --format json", {"conform", project, "--target", c.target, "--trace", trace, "--format", "json"}, true);
+  add("conform", {"conform", project, "--target", c.target, "--trace", trace, "--max-states", "20000"});
+  add("conform --format json",
+      {"conform", project, "--target", c.target, "--trace", trace, "--format", "json", "--max-states", "20000"}, true);
   add("simulate", {"simulate", project, "--scenario", scenario, "-o", out("simulate"), "--module", c.module});
   add("diagram", {"diagram", project, "-o", out("diagram")});
   add("report", {"report", project, "-o", out("report"), "--max-states", "20000"});

@@ -22,10 +22,10 @@ std::string repeat(const std::string& s, size_t n) {
 // How large each pathology is. Short: past every depth limit (500) yet quick under ASan.
 struct Sizes {
   size_t terms, parens, unary, statements, ifs, nesting, states, literals, eventLiterals, cspOperands, cspParens,
-      garbage, elements;
+      garbage, elements, machines;
 };
-constexpr Sizes kShort{2000, 2000, 2000, 2000, 800, 600, 2000, 2000, 300, 3000, 2000, 4096, 2000};
-constexpr Sizes kFull{15000, 10000, 10000, 20000, 5000, 2000, 40000, 100000, 2000, 20000, 10000, 1 << 20, 100000};
+constexpr Sizes kShort{2000, 2000, 2000, 2000, 800, 600, 2000, 2000, 300, 3000, 2000, 4096, 2000, 200};
+constexpr Sizes kFull{15000, 10000, 10000, 20000, 5000, 2000, 40000, 100000, 2000, 20000, 10000, 1 << 20, 100000, 2000};
 // Just inside the parser's nesting limit (256) and the expression depth limit (500), so that the
 // model reaches every later pass: type checker, semantics, code generator, diagrams, printer.
 constexpr size_t kAllowedNesting = 120, kAllowedTerms = 490;
@@ -126,6 +126,21 @@ std::vector<HostileCase> hostileCases(bool full) {
   cases.push_back(machineCase("enumeration_event", enumeration(n.eventLiterals) + "interface I { event e : Big }\n",
                               "  uses I\n  var c : Big = Big::L1\n  initial i\n  state A { }\n"
                               "  transition t { from i to A }\n  transition u { from A to A trigger e ? c }\n"));
+
+  // A controller of many machines: the product of their states is far beyond any search.
+  {
+    HostileCase c;
+    c.name = "many_machines";
+    std::string refs;
+    for (size_t k = 0; k < n.machines; ++k) refs += " sref s" + std::to_string(k) + " = S";
+    c.files = {{"m.rct", "interface I { event e }\nstm S { uses I initial i state A { } state B { }\n"
+                         "  transition t { from i to A } transition u { from A to B trigger e }\n"
+                         "  transition v { from B to A } }\n"
+                         "controller C { uses I" + refs + " }\nrobotic platform P { }\nmodule M { rref p = P cref c = C }\n"},
+               {"m.assertions", "assertion a : M is deadlock-free\nassertion b : C is deadlock-free\n"}};
+    c.target = "C";
+    cases.push_back(std::move(c));
+  }
 
   // Collections written out in full, in the model and in csp blocks.
   {
