@@ -41,9 +41,9 @@ target_compile_definitions(test_codegen PRIVATE RC_TEST_WORK_DIR="${CMAKE_CURREN
 add_test(NAME codegen_corpus_long COMMAND test_codegen --gtest_filter=CodegenCorpusLong.*)
 set_tests_properties(codegen_corpus_long PROPERTIES LABELS long ENVIRONMENT RC_CODEGEN_LONG=1 TIMEOUT 3600)
 
-
 # The hostile-input suite (tests/hostile): its short slice is in the default run; the full sizes
-# are a ctest of their own with the label `long`.
+# are a ctest of their own with the label `long` (HostileLong is instantiated only when
+# RC_HOSTILE_LONG is set, as that ctest sets it).
 rc_test_binary(hostile LABEL hostile DEPS rc_common nlohmann_json::nlohmann_json)
 add_test(NAME hostile_long COMMAND test_hostile --gtest_filter=*/HostileLong.*)
 set_tests_properties(hostile_long PROPERTIES LABELS long ENVIRONMENT RC_HOSTILE_LONG=1 TIMEOUT 7200)
