@@ -21,6 +21,7 @@
 #include "semantics/replay_file.h"
 #include "semantics/trace_file.h"
 #include "syntax/diagnostics.h"
+#include "common/json_text.h"
 
 namespace rc::cli {
 
@@ -41,7 +42,7 @@ bool gJson = false;  // --format json: a failure prints a JSON object too
 
 int fail(const std::string& message, int status) {
   fmt::print(stderr, "robochart conform: error: {}\n", terminalSafe(message));
-  if (gJson) std::cout << failureJson(message).dump() << "\n";
+  if (gJson) std::cout << jsonText(failureJson(message)) << "\n";
   return status;
 }
 
@@ -150,7 +151,7 @@ int runConform(const ConformOptions& opt) {
       j["allowedInputs"] = r.allowedInputs;
       j["configuration"] = configurationJson(r.configuration);
     }
-    std::cout << j.dump(2) << "\n";
+    std::cout << jsonText(j, 2) << "\n";
     return r.conforms ? kExitOk : kExitModelErrors;
   }
   if (r.conforms) {
@@ -218,7 +219,8 @@ void addConformCommand(CLI::App& app, Action& run) {
   cmd->add_option("--format", opt->format, "text (default) or json");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print the model's warnings");
   cmd->add_option("--max-states", opt->maxStates,
-                  "the most states the model may be in at once while replaying (default 1000000)");
+                  "the most states the model may be in at once while replaying (default 1000000)")
+      ->check(nonNegativeCount());
   cmd->callback([opt, &run] { run = [opt] { return runConform(*opt); }; });
 }
 

@@ -21,6 +21,7 @@
 #include "cli/simulation_run.h"
 #include "cli/verify_progress.h"
 #include "cli/verify_project.h"
+#include "common/json_text.h"
 #include "semantics/replay_file.h"
 
 namespace fs = std::filesystem;
@@ -107,7 +108,7 @@ bool runTrials(TrialContext& t) {
     const fs::path dir = t.out / "trials" / fmt::format("seed-{}", seed);
     std::error_code ec;
     fs::create_directories(dir, ec);
-    std::ofstream(dir / "scenario.json") << scenario.dump(2) << "\n";
+    std::ofstream(dir / "scenario.json") << jsonText(scenario, 2) << "\n";
     const int cycles = scenario.value("duration", 600);
     const int status = runController(t.program, dir / "scenario.json", dir, cycles, true, {seed, t.opt.trials});
     if (stoppedByUser(status)) {

@@ -18,6 +18,7 @@
 #include "cli/verify_report.h"
 #include "sema/project.h"
 #include "syntax/diagnostics.h"
+#include "common/json_text.h"
 
 namespace rc::cli {
 
@@ -46,7 +47,7 @@ int usage(const std::string& message, bool json) {
   if (json) {
     auto out = renderJsonReport({}, 0.0);
     out["error"] = message;
-    std::cout << out.dump(2) << "\n";
+    std::cout << jsonText(out, 2) << "\n";
   }
   return kExitUsage;
 }
@@ -151,7 +152,7 @@ int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
     const nlohmann::ordered_json report = renderJsonReport(results, seconds);
     for (auto it = report.begin(); it != report.end(); ++it) (*jsonOut)[it.key()] = it.value();
   } else if (json) {
-    std::cout << renderJsonReport(results, seconds).dump(2) << "\n";
+    std::cout << jsonText(renderJsonReport(results, seconds), 2) << "\n";
   } else {
     std::cout << terminalSafe(renderTextReport(results, seconds));  // messages quote csp text
   }
@@ -208,7 +209,7 @@ int runVerify(const VerifyOptions& opt) {
     worst = std::max(worst, status);
     if (json) all["projects"].push_back(std::move(one));
   }
-  if (json) std::cout << all.dump(2) << "\n";
+  if (json) std::cout << jsonText(all, 2) << "\n";
   return printJUnit(worst);
 }
 
@@ -221,7 +222,8 @@ void addVerifyCommand(CLI::App& app, Action& run) {
   cmd->add_option("--assertions", opt->assertionFiles, "check only these .assertions files (added to the project)");
   cmd->add_option("--format", opt->format, "output format")->check(CLI::IsMember({"text", "json", "junit"}));
   cmd->add_option("--set", opt->sets, "NAME=VALUE: a type bound (core_nat={0..3}) or a constant (Stm::c=2)");
-  cmd->add_option("--max-states", opt->maxStates, "stop a check after this many states (verdict error)");
+  cmd->add_option("--max-states", opt->maxStates, "stop a check after this many states (verdict error)")
+      ->check(nonNegativeCount());
   cmd->add_option("--max-memory", opt->maxMemory, "stop a check before the process's memory exceeds SIZE (2G, 500M)");
   cmd->add_option("--threads", opt->threads,
                   "N: search with N threads (default: one per core; 1: sequential); verdicts, state counts and "
