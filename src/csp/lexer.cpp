@@ -11,8 +11,8 @@ constexpr std::array<std::string_view, 17> kKeywords = {
     "include", "and",     "or",     "not",   "true",   "false",   "assert",   "transparent"};
 
 // Longest spellings first so that a greedy scan picks `|||` before `||` before `|`.
-constexpr std::array<std::string_view, 49> kOps = {
-    "[FD=", "|~|", "|||", "[T=", "[F=", "[|", "|]", "|>", "|\\", "{|", "|}", "[[", "]]", "[>", "[]", "||",
+constexpr std::array<std::string_view, 50> kOps = {
+    "[FD=", "<->", "|~|", "|||", "[T=", "[F=", "[|", "|]", "|>", "|\\", "{|", "|}", "[[", "]]", "[>", "[]", "||",
     "/\\",  "->",  "<-",  "..",  "==",  "!=",  "<=", ">=", ":[", "<",  ">",  "=",  "+",  "-",
     "*",    "/",   "%",   "^",   "#",   "&",   "@",  "?",  "!",  ".",  ",",  ":",  ";",  "(",
     ")",    "{",   "}",   "|",   "$"};

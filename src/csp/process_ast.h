@@ -38,6 +38,9 @@ struct Proc {
     Project,        // kids[0] |\ exprs[0]: every event outside exprs[0] hidden
     Exception,      // kids[0] [| exprs[0] |> kids[1]
     Parallel,       // kids[0] [| exprs[0] |] kids[1]
+    SyncExtChoice,  // kids[0] [+ exprs[0] +] kids[1]: events of exprs[0] synchronised, the rest choose
+    SyncInterrupt,  // kids[0] /+ exprs[0] +\ kids[1]: events of exprs[0] synchronised, the rest of kids[1] interrupt
+    LinkedParallel, // kids[0] [ from <-> to, … | generators ] kids[1] (renames, exprs as Rename's)
     AlphaParallel,  // kids[0] [ exprs[0] || exprs[1] ] kids[1]
     RepExtChoice, RepIntChoice, RepInterleave, RepSeq,  // pattern : exprs[0] @ kids[0]
     RepParallel,    // [| exprs[1] |] pattern : exprs[0] @ kids[0]

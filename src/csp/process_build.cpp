@@ -168,6 +168,37 @@ uint32_t ProcessSystem::build(const Proc& p, uint32_t env) {
       return acc;
     }
     case PK::Rename: return intern(Node{K::Rename, false, build(*p.kids[0], env), 0, renaming(p, env)});
+    case PK::SyncExtChoice:
+    case PK::SyncInterrupt: {
+      // In a timed section tock is synchronised as well (as `[]` and `/\` synchronise it).
+      uint32_t s = eventSet(p.expr(0), env);
+      if (t) {
+        auto withTock = sets_[s];
+        withTock.push_back(*tock_);
+        s = set(std::move(withTock));
+      }
+      uint32_t a = build(*p.kids[0], env), b = build(*p.kids[1], env);
+      return intern(Node{p.kind == PK::SyncExtChoice ? K::SyncExt : K::SyncInt, t, a, b, s});
+    }
+    case PK::LinkedParallel: {
+      // The links as a renaming of the left side's events onto the right's, and its inverse.
+      // A first pair that names no event keeps their caches apart from a renaming's with the
+      // same pairs (a renaming maps an event no pair names to itself; a link to nothing).
+      auto forward = std::make_unique<Renaming>();
+      forward->pairs.emplace_back(std::string(1, detail::kProcessTag) + "link", "");
+      renamingPairs(p, 0, env, *forward);
+      auto backward = std::make_unique<Renaming>();
+      for (const auto& [from, to] : forward->pairs) backward->pairs.emplace_back(to, from);
+      backward->pairs.front() = forward->pairs.front();
+      auto idOf = [&](std::unique_ptr<Renaming> r) {
+        auto [it, fresh] = renamingIds_.emplace(r->pairs, static_cast<uint32_t>(renamings_.size()));
+        if (fresh) renamings_.push_back(std::move(r));
+        return it->second;
+      };
+      uint32_t c = idOf(std::move(forward)), d = idOf(std::move(backward));
+      uint32_t a = build(*p.kids[0], env), b = build(*p.kids[1], env);
+      return intern(Node{K::Link, t, a, b, c, d});
+    }
     case PK::Run:
     case PK::Chaos: return intern(Node{p.kind == PK::Run ? K::Run : K::Chaos, t, 0, 0, eventSet(p.expr(0), env)});
     case PK::Wait: {

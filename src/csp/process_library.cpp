@@ -17,7 +17,21 @@ OneStep(_) = 0
 USTOP = STOP
 wait(n__) = if n__ > 0 then tock -> wait(n__-1) else SKIP
 TCHAOS(S__) = CHAOS(S__) /\ (USTOP |~| tock -> TCHAOS(S__))
+-- Timeouts and timed interrupts: P within the current time unit (P's own tocks blocked by
+-- USTOP, which never lets time pass), else after a tock Q; a timeout of d units counts them.
+TimeOut_1(P__,Q__) = (USTOP [+{tock}+] P__) [] (tock -> Q__)
+TimedInterrupt_1(P__) = (USTOP [+{tock}+] P__) /\ (tock -> TSKIP)
+-- (no `let` here: the toolkit's text is detached from any file, and a let's local processes
+-- are parsed from their ranges in a file)
+TimedInterruptSeq(e__,d__,Q__) = TIS__(e__,d__,Q__,0)
+TIS__(e__,d__,Q__,n__) = if n__ < d__ then TimeOut_1(e__ -> SKIP,TIS__(e__,d__,Q__,n__ + 1)) else Q__
+RT__(d__) = if d__ > 0 then RUN(diff(Events,{tock})) /\ tock -> RT__(d__-1) else SKIP
+Some__ = [] x__ : Events @ x__ -> SKIP
+clock_type_plus(x__,y__,t__) = if member(x__+y__,t__) then x__+y__ else x__
+clock_type_max(S__) = calc_type_max(S__)
 Timed(OneStep) {
+  TimedInterrupt(P__,d__) = timed_priority(P__ /+Events+\ RT__(d__))
+  TimeOut(P__,d__,Q__) = (P__ /+Events+\ ((TimedInterrupt(Some__,d__);STOP);RUN(Events))) [] (WAIT(d__);Q__)
   WAIT_INTERVAL(S__) = |~| x__ : S__ @ WAIT(x__)
   StartBy(P__,d__) = P__ [] (WAIT(d__);USTOP)
   EndBy(P__,d__) = P__ /\ (WAIT(d__);USTOP)
@@ -83,6 +97,16 @@ ProcessLibrary::ProcessLibrary(Evaluator& evaluator, DiagnosticEngine& diags, Mo
   std::map<std::string, bool, std::less<>> seen;
   bool ok = true;
   for (const Decl& d : prelude_->decls) loadDecl(d, false, true, seen, ok);
+  if (resolver_) {
+    if (std::string parts = resolver_->partDefinitions(); !parts.empty()) {
+      // Parsed from a copy the library owns (the raw process texts point into it).
+      partsText_ = std::move(parts);
+      parts_ = std::make_unique<Script>(parseScript(kToolkitFile, partsText_, 0, diags_));
+      for (Decl& d : parts_->decls) detach(d);
+      eval_.load(*parts_);
+      for (const Decl& d : parts_->decls) loadDecl(d, false, true, seen, ok);
+    }
+  }
   usesTime_ = false;  // the toolkit alone does not make a script timed
 }
 

@@ -95,6 +95,8 @@ class ProcessLibrary {
   std::map<const Decl*, ProcPtr> converted_;
   std::deque<ProcPtr> owned_;
   std::unique_ptr<Script> prelude_;
+  std::string partsText_;          // ModelResolver::partDefinitions
+  std::unique_ptr<Script> parts_;  // … parsed
   std::optional<Value> allEvents_;
   bool usesTime_ = false;
 };

@@ -206,8 +206,9 @@ class ProcessParser {
         ProcPtr r = internalChoice();
         p = binary(exception ? Proc::Kind::Exception : Proc::Kind::Parallel, std::move(p), std::move(r));
         p->exprs.push_back(std::move(set));
-      } else if (at().isOp("[")) {
-        if (at(1).isOp("+")) fail(at().range, "'[+ ... +]' is not supported");
+      } else if (at().isOp("[") && !at(1).isOp("+") && linkFollows()) {
+        p = linked(std::move(p));
+      } else if (at().isOp("[") && !at(1).isOp("+")) {
         ++pos_;
         ExprPtr a = expressionUntilOp("||", "the left alphabet");
         expectOp("||", "in '[ A || B ]'");
@@ -233,8 +234,117 @@ class ProcessParser {
     return p;
   }
   ProcPtr internalChoice() { return leftAssoc("|~|", Proc::Kind::IntChoice, &ProcessParser::externalChoice); }
-  ProcPtr externalChoice() { return leftAssoc("[]", Proc::Kind::ExtChoice, &ProcessParser::interrupt); }
-  ProcPtr interrupt() { return leftAssoc("/\\", Proc::Kind::Interrupt, &ProcessParser::timeout); }
+  // `[]` and FDR 4's synchronising external choice `P [+ A +] Q` bind alike, left to right.
+  ProcPtr externalChoice() {
+    ProcPtr p = interrupt();
+    for (;;) {
+      if (at().isOp("[]")) {
+        ++pos_;
+        p = binary(Proc::Kind::ExtChoice, std::move(p), interrupt());
+      } else if (at().isOp("[") && at(1).isOp("+")) {
+        pos_ += 2;
+        ExprPtr set = synchronisedSet("]", "'[+ A +]'");
+        p = binary(Proc::Kind::SyncExtChoice, std::move(p), interrupt());
+        p->exprs.push_back(std::move(set));
+      } else {
+        return p;
+      }
+    }
+  }
+  // `/\` and the synchronising interrupt `P /+ A +\ Q` bind alike.
+  ProcPtr interrupt() {
+    ProcPtr p = timeout();
+    for (;;) {
+      if (at().isOp("/\\")) {
+        ++pos_;
+        p = binary(Proc::Kind::Interrupt, std::move(p), timeout());
+      } else if (at().isOp("/") && at(1).isOp("+")) {
+        pos_ += 2;
+        ExprPtr set = synchronisedSet("\\", "'/+ A +\\'");
+        p = binary(Proc::Kind::SyncInterrupt, std::move(p), timeout());
+        p->exprs.push_back(std::move(set));
+      } else {
+        return p;
+      }
+    }
+  }
+  // The set of `[+ A +]` / `/+ A +\`, up to the `+` that the closing token follows.
+  ExprPtr synchronisedSet(std::string_view close, std::string_view what) {
+    size_t end = pos_;
+    int depth = 0;
+    for (; end < toks_.size() && toks_[end].kind != Tok::End; ++end) {
+      const Token& t = toks_[end];
+      if (depth == 0 && t.isOp("+") && toks_[end + 1].isOp(close)) break;
+      if (isOpenBracket(t)) ++depth;
+      if (isCloseBracket(t)) --depth;
+    }
+    if (end >= toks_.size() || toks_[end].kind == Tok::End)
+      fail(at().range, "expected '+" + std::string(close) + "' to close " + std::string(what));
+    ExprPtr set = expressionOf(pos_, end, "a synchronisation set");
+    pos_ = end + 2;
+    return set;
+  }
+  // Does `[` here open a linked parallel `[a <-> b, …]` (a `<->` before the matching `]`)?
+  bool linkFollows() const {
+    int depth = 0;
+    for (size_t i = pos_ + 1; i < toks_.size() && toks_[i].kind != Tok::End; ++i) {
+      const Token& t = toks_[i];
+      if (depth == 0 && t.isOp("<->")) return true;
+      if (depth == 0 && (t.isOp("]") || t.isOp("||"))) return false;
+      if (isOpenBracket(t)) ++depth;
+      if (isCloseBracket(t) && --depth < 0) return false;
+    }
+    return false;
+  }
+  // `P [a <-> b, c <-> d | x <- S, cond] Q`: pairs and generators as in a renaming.
+  ProcPtr linked(ProcPtr left) {
+    ++pos_;
+    auto l = node(Proc::Kind::LinkedParallel, left->range);
+    auto stop = [](const Token& t) { return t.isOp("<->") || t.isOp("|") || t.isOp("]") || t.isOp(","); };
+    for (;;) {
+      size_t fe = expressionEnd(pos_, stop);
+      ExprPtr from = expressionOf(pos_, fe, "an event of the left process");
+      pos_ = fe;
+      expectOp("<->", "in a linked parallel");
+      size_t te = expressionEnd(pos_, stop);
+      ExprPtr to = expressionOf(pos_, te, "an event of the right process");
+      pos_ = te;
+      l->renames.emplace_back(std::move(from), std::move(to));
+      if (!at().isOp(",")) break;
+      ++pos_;
+    }
+    if (at().isOp("|")) generators(*l, "]");
+    expectOp("]", "to close the links of a linked parallel");
+    ProcPtr right = internalChoice();
+    l->range = SourceRange::cover(left->range, right->range);
+    l->kids.push_back(std::move(left));
+    l->kids.push_back(std::move(right));
+    SourceRange lr = l->range;
+    return checkHeight(std::move(l), lr);
+  }
+  // `| x <- S, cond, …` up to `close`, into p.exprs (generators and conditions).
+  void generators(Proc& p, std::string_view close) {
+    ++pos_;
+    for (;;) {
+      auto genStop = [&](const Token& t) { return t.isOp("<-") || t.isOp(close) || t.isOp(","); };
+      size_t e1 = expressionEnd(pos_, genStop);
+      if (toks_[e1].isOp("<-")) {
+        auto g = std::make_unique<Expr>(Expr::Kind::Generator, toks_[pos_].range);
+        g->kids.push_back(expressionOf(pos_, e1, "a pattern"));
+        pos_ = e1 + 1;
+        size_t e2 = expressionEnd(pos_, genStop);
+        g->kids.push_back(expressionOf(pos_, e2, "a set"));
+        pos_ = e2;
+        g->range = SourceRange::cover(g->kids[0]->range, g->kids[1]->range);
+        p.exprs.push_back(std::move(g));
+      } else {
+        p.exprs.push_back(expressionOf(pos_, e1, "a condition"));
+        pos_ = e1;
+      }
+      if (!at().isOp(",")) break;
+      ++pos_;
+    }
+  }
   ProcPtr timeout() { return leftAssoc("[>", Proc::Kind::Timeout, &ProcessParser::sequence); }
   ProcPtr sequence() { return leftAssoc(";", Proc::Kind::Seq, &ProcessParser::hiding); }
 

@@ -41,6 +41,12 @@ struct ModelResolver {
 
   // `Pkg::Stm::sem__events`: the full names of the element's visible events; false if unknown.
   virtual bool eventSet(std::string_view name, std::vector<std::string>& eventNames) = 0;
+
+  // CSPM definitions of the processes RoboTool builds from parts of an element and that csp
+  // blocks may name (a machine's memory `Pkg::Stm::varMemory(id__)`, its cells and clocks),
+  // loaded after the toolkit and before the scripts, which may redefine them. Names in them may
+  // be resolved lazily through value() and channelEvents(). None by default.
+  virtual std::string partDefinitions() { return {}; }
 };
 
 }  // namespace rc::csp

@@ -134,6 +134,29 @@ void ProcessSystem::compute(uint32_t self, std::vector<Tr>& out) {
     case K::APar:
       parallelTransitions(n, out);
       return;
+    case K::SyncExt:  // P [+ A +] Q: events of A need both sides and resolve nothing; the rest resolve
+    case K::SyncInt: {  // P /+ A +\ Q: events of A need both; P's others go on, Q's others interrupt
+      const bool ext = n.kind == K::SyncExt;
+      std::vector<Tr> ta = transitions(n.a), tb = transitions(n.b);
+      auto make = [&](uint32_t a, uint32_t b) { return intern(Node{n.kind, n.timed, a, b, n.c}); };
+      for (const Tr& t : ta) {
+        if (t.label == check::kTau) out.push_back({t.label, make(t.target, n.b)});
+        else if (t.label == check::kTick) out.push_back({t.label, omega()});
+        else if (inSet(n.c, t.label)) {
+          for (const Tr& u : tb)
+            if (u.label == t.label) out.push_back({t.label, make(t.target, u.target)});
+        } else out.push_back(ext ? t : Tr{t.label, make(t.target, n.b)});
+      }
+      for (const Tr& t : tb) {
+        if (t.label == check::kTau) out.push_back({t.label, make(n.a, t.target)});
+        else if (t.label == check::kTick) out.push_back({t.label, omega()});
+        else if (!inSet(n.c, t.label)) out.push_back(t);
+      }
+      return;
+    }
+    case K::Link:
+      linkTransitions(n, out);
+      return;
     case K::Rename:
       renameTransitions(n, out);
       return;
@@ -330,6 +353,58 @@ void ProcessSystem::renameTransitions(const Node& n, std::vector<Tr>& out) {
       cached = r.cache.emplace(t.label, std::move(images)).first;
     }
     for (check::EventId e : cached->second) out.push_back({e, target});
+  }
+}
+
+const std::vector<check::EventId>& ProcessSystem::images(uint32_t r, check::EventId label) {
+  Renaming& ren = *renamings_[r];
+  auto cached = ren.cache.find(label);
+  if (cached != ren.cache.end()) return cached->second;
+  std::vector<check::EventId> out;
+  const std::string name = events_[label];
+  for (const auto& [from, to] : ren.pairs) {
+    if (name == from) out.push_back(event(to));
+    else if (name.size() > from.size() && name.compare(0, from.size(), from) == 0 && name[from.size()] == '.')
+      out.push_back(event(to + name.substr(from.size())));
+  }
+  return ren.cache.emplace(label, std::move(out)).first->second;
+}
+
+// P [a <-> b] Q: P's a and Q's b happen together, as τ (FDR hides the linked events); the other
+// events of each side are their own; ✓ as in parallel (both sides terminated, then ✓); in a
+// timed section tock needs both sides (a terminated side lets time pass).
+void ProcessSystem::linkTransitions(const Node& n, std::vector<Tr>& out) {
+  const uint32_t omega = leaf(K::Omega, false);
+  if (n.a == omega && n.b == omega) {
+    out.push_back({check::kTick, omega});
+    return;
+  }
+  std::vector<Tr> ta = transitions(n.a), tb = transitions(n.b);
+  const bool timed = n.timed && tock_.has_value();
+  if (timed) {
+    if (n.a == omega) ta.push_back({*tock_, omega});
+    if (n.b == omega) tb.push_back({*tock_, omega});
+  }
+  auto make = [&](uint32_t a, uint32_t b) { return intern(Node{K::Link, n.timed, a, b, n.c, n.d}); };
+  auto isTock = [&](check::Label l) { return timed && l == *tock_; };
+  for (const Tr& t : ta) {
+    if (t.label == check::kTau) out.push_back({t.label, make(t.target, n.b)});
+    else if (t.label == check::kTick) out.push_back({check::kTau, make(omega, n.b)});
+    else if (isTock(t.label)) {
+      for (const Tr& u : tb)
+        if (u.label == t.label) out.push_back({t.label, make(t.target, u.target)});
+    } else {
+      const std::vector<check::EventId> to = images(n.c, t.label);
+      if (to.empty()) out.push_back({t.label, make(t.target, n.b)});
+      for (const Tr& u : tb)
+        if (check::isVisible(u.label) && std::find(to.begin(), to.end(), u.label) != to.end())
+          out.push_back({check::kTau, make(t.target, u.target)});
+    }
+  }
+  for (const Tr& t : tb) {
+    if (t.label == check::kTau) out.push_back({t.label, make(n.a, t.target)});
+    else if (t.label == check::kTick) out.push_back({check::kTau, make(n.a, omega)});
+    else if (!isTock(t.label) && images(n.d, t.label).empty()) out.push_back({t.label, make(n.a, t.target)});
   }
 }
 

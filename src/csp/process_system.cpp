@@ -284,6 +284,9 @@ std::string ProcessSystem::describeState(std::string_view state) const {
       case K::Hide: out += "("; self(self, n.a, depth + 1); out += " \\ …)"; break;
       case K::Project: out += "("; self(self, n.a, depth + 1); out += " |\\ …)"; break;
       case K::Exception: two(" [|…|> "); break;
+      case K::SyncExt: two(" [+…+] "); break;
+      case K::SyncInt: two(" /+…+\\ "); break;
+      case K::Link: two(" […<->…] "); break;
       case K::Rename: self(self, n.a, depth + 1); out += "[[…]]"; break;
       case K::Prio: out += "prioritise("; self(self, n.a, depth + 1); out += ")"; break;
       case K::TimedPrio: out += "timed_priority("; self(self, n.a, depth + 1); out += ")"; break;
@@ -311,6 +314,7 @@ void ProcessSystem::forEachEmbeddedState(
     switch (n.kind) {
       case K::Model: visit(*subs_[n.a]->system, subs_[n.a]->states[n.b]); break;
       case K::Ext: case K::Int: case K::Seq: case K::Interrupt: case K::Timeout: case K::Par: case K::APar:
+      case K::SyncExt: case K::SyncInt: case K::Link:
         self(self, n.a);
         // The right of `;` is not running yet: only its left side has a state to show.
         if (n.kind != K::Seq) self(self, n.b);

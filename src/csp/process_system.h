@@ -66,6 +66,9 @@ class ProcessSystem final : public check::TransitionSystem {
     TimedPrio, Run, Chaos, ChaosReady, Wait, Model,
     Project,    // a with every event outside set c hidden
     Exception,  // a [| c |> b
+    SyncExt,    // a [+ c +] b (c holds tock in a timed section)
+    SyncInt,    // a /+ c +\ b (likewise)
+    Link,       // a [links c] b: renamings_[c] maps a's events to b's, renamings_[d] back
   };
   struct Node {
     K kind = K::Stop;
@@ -135,6 +138,9 @@ class ProcessSystem final : public check::TransitionSystem {
   void prefixTransitions(const Node& n, uint32_t self, std::vector<Tr>& out);
   void parallelTransitions(const Node& n, std::vector<Tr>& out);
   void renameTransitions(const Node& n, std::vector<Tr>& out);
+  void linkTransitions(const Node& n, std::vector<Tr>& out);
+  // The images of `label` under renamings_[r] (cached); empty when no pair applies.
+  const std::vector<check::EventId>& images(uint32_t r, check::EventId label);
   void prioritiseTransitions(const Node& n, std::vector<Tr>& out);
   void modelTransitions(const Node& n, std::vector<Tr>& out);
   void error(SourceRange at, std::string message);

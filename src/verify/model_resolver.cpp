@@ -54,11 +54,23 @@ csp::Value fieldValue(const std::string& text) {
   return csp::Value::name(text);
 }
 
-const char* const kProcessSuffixes[] = {"::O__", "::D__", "::VS_O__", "::VS__"};
+// The element processes of RoboTool's CSP. `FVS__` is `VS__` (`VS__ = FVS__`); `HEXT__` and
+// `HUP__` are `O__` with the shared variables' external writes and `share__` blocked, events that
+// robochart's `O__` does not offer (machine_parts.h), so they are `O__`.
+const char* const kProcessSuffixes[] = {"::O__", "::D__", "::VS_O__", "::VS__", "::FVS__", "::HEXT__", "::HUP__"};
+
+// RoboTool's processes with the memory or clock traffic visible, which robochart's semantics
+// does not produce (docs/semantics-notes.md, "RoboTool's machine parts in csp blocks").
+const char* const kInnerSuffixes[] = {"::Behaviour", "::IteratedBehaviour", "::MachineBody", "::Stateful",
+                                      "::IteratedStateful", "::STM", "::Behaviour_VS_O", "::MachineBody_VS_O",
+                                      "::Stateful_VS_O", "::STM_VS_O", "::IteratedStateful_VS_O"};
 
 bool isVisibleStatesProcess(std::string_view name) {
-  return name.ends_with("::VS_O__") || name.ends_with("::VS__");
+  return name.ends_with("::VS_O__") || name.ends_with("::VS__") || name.ends_with("::FVS__");
 }
+
+void collectConstants(const sema::Model& model, const ast::Decl* d, std::vector<const ast::VarDecl*>& out,
+                      std::vector<const ast::Decl*>& seen);
 
 }  // namespace
 
@@ -136,6 +148,15 @@ std::vector<std::string> ModelResolver::channelNames() {
     if (machine && machine->kind == ast::ItemKind::StateMachine)
       if (const auto* entered = visibleStateEventsOf(decl)) out.insert(out.end(), entered->begin(), entered->end());
   }
+  // RoboTool declares the memory and clock channels of every machine too (machine_parts.h).
+  for (const MachineParts& p : machineParts()) {
+    for (const auto& v : p.variables)
+      for (std::string_view k : {"get_", "set_", "set_EXT_"})
+        if (k != "set_EXT_" || v.shared) out.push_back(p.element + "::" + std::string(k) + v.decl->name.text);
+    if (base_.timed)
+      for (const auto& c : p.clocks)
+        out.push_back(p.element + "::" + (c.scope.empty() ? "" : c.scope + "::") + "get_CLID_" + c.name);
+  }
   if (base_.timed) out.push_back("tock");
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -163,6 +184,7 @@ bool ModelResolver::channelEvents(std::string_view name, std::vector<std::vector
     }
     return false;
   }
+  if (partChannelEvents(name, out)) return true;
   // The channel's element is its name without the last `::part`.
   std::size_t scope = name.rfind("::");
   if (scope == std::string_view::npos) return false;
@@ -186,6 +208,16 @@ bool ModelResolver::channelEvents(std::string_view name, std::vector<std::vector
 std::optional<csp::Value> ModelResolver::value(std::string_view name) {
   if (name == "in" || name == "out") return csp::Value::name(std::string(name));
   const sema::Model& model = project_.model;
+  // The value a machine's memory starts with (machine_parts.h): its type's default.
+  if (isInitialValueName(name))
+    for (const MachineParts& p : machineParts())
+      for (const auto& v : p.variables)
+        if (initialValueName(p, *v.decl) == name) {
+          const semantics::ValueDomain* d = domain();
+          const sema::Type* type = model.typeOf(*v.decl);
+          if (!d || !type) return std::nullopt;
+          return fieldValue(semantics::toEventString(d->defaultValue(type), model));
+        }
   for (const auto& f : model.files)
     for (const auto& it : f->items)
       if (const auto* e = ast::as<ast::EnumDecl>(it.get())) {
@@ -204,6 +236,10 @@ std::optional<csp::Value> ModelResolver::value(std::string_view name) {
 }
 
 bool ModelResolver::isProcess(std::string_view name) {
+  for (const char* suffix : kInnerSuffixes) {
+    std::string_view s(suffix);
+    if (name.size() > s.size() && name.ends_with(s) && elementNamed(name.substr(0, name.size() - s.size()))) return true;
+  }
   for (const char* suffix : kProcessSuffixes) {
     std::string_view s(suffix);
     if (name.size() > s.size() && name.substr(name.size() - s.size()) == s &&
@@ -248,6 +284,16 @@ std::unique_ptr<check::TransitionSystem> ModelResolver::process(std::string_view
     if (name.size() > s.size() && name.substr(name.size() - s.size()) == s)
       element = elementNamed(name.substr(0, name.size() - s.size()));
   }
+  for (const char* suffix : kInnerSuffixes)
+    if (name.ends_with(suffix)) {
+      if (error)
+        *error = fmt::format(
+            "'{}' is RoboTool's machine process with its memory or clock events visible; robochart's semantics does "
+            "not produce those events: use O__ or D__ (which hide them), or the parts varMemory, Memory_x and "
+            "Clock_CLID_S (docs/semantics-notes.md)",
+            name);
+      return nullptr;
+    }
   if (!element) {
     if (error) *error = fmt::format("'{}' is not the process of a model element (O__, D__ or VS_O__)", name);
     return nullptr;
@@ -293,6 +339,59 @@ bool ModelResolver::eventSet(std::string_view name, std::vector<std::string>& ev
   if (!events) return false;
   eventNames = *events;
   return true;
+}
+
+const std::vector<MachineParts>& ModelResolver::machineParts() {
+  if (parts_) return *parts_;
+  parts_.emplace();
+  for (const auto& [name, decl] : elements_) {
+    std::vector<const ast::VarDecl*> constants;
+    std::vector<const ast::Decl*> seen;
+    collectConstants(project_.model, decl, constants, seen);
+    MachineParts p;
+    if (machinePartsOf(project_.model, decl, name, constants.size(), p)) parts_->push_back(std::move(p));
+  }
+  return *parts_;
+}
+
+std::string ModelResolver::partDefinitions() { return verify::partDefinitions(machineParts(), base_.timed); }
+
+const semantics::ValueDomain* ModelResolver::domain() {
+  if (!partsInstantiationTried_) {
+    partsInstantiationTried_ = true;
+    semantics::InstantiationRequest ir;
+    ir.timed = base_.timed;
+    ir.assertionsFile = base_.assertionsFile;
+    ir.with = base_.with;
+    ir.sets = base_.sets;
+    ir.roots = base_.roots;
+    DiagnosticEngine diags;  // the element's own build reports the same problems
+    partsInstantiation_ = semantics::instantiate(project_.model, ir, diags);
+  }
+  return partsInstantiation_ ? &partsInstantiation_->domain() : nullptr;
+}
+
+bool ModelResolver::partChannelEvents(std::string_view name, std::vector<std::vector<csp::Value>>& out) {
+  for (const MachineParts& p : machineParts()) {
+    std::string kind;
+    if (const auto* v = memoryChannel(p, name, &kind)) {
+      // One event per value of the variable's type: `Pkg::Stm::set_x.3` (no direction).
+      const semantics::ValueDomain* d = domain();
+      const sema::Type* type = project_.model.typeOf(*v->decl);
+      std::string error;
+      const auto* carrier = d && type ? d->carrier(type, &error) : nullptr;
+      if (!carrier) return false;
+      for (const auto& value : *carrier) out.push_back({fieldValue(semantics::toEventString(value, project_.model))});
+      return true;
+    }
+    if (base_.timed && clockChannel(p, name)) {
+      const semantics::ValueDomain* d = domain();
+      if (!d) return false;
+      for (std::int64_t t = 0; t <= d->bounds().clockMax; ++t) out.push_back({csp::Value::integer(t)});
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace rc::verify

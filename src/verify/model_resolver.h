@@ -6,10 +6,12 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "verify/build.h"
+#include "verify/machine_parts.h"
 #include "csp/process_resolver.h"
 
 namespace rc::verify {
@@ -28,6 +30,8 @@ class ModelResolver final : public csp::ModelResolver {
   std::unique_ptr<check::TransitionSystem> process(std::string_view name, const std::vector<csp::Value>& args,
                                                    std::string* error) override;
   bool eventSet(std::string_view name, std::vector<std::string>& eventNames) override;
+  // The memory and clock processes of the machines (machine_parts.h).
+  std::string partDefinitions() override;
 
   // Instantiation and build warnings met so far.
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -43,6 +47,13 @@ class ModelResolver final : public csp::ModelResolver {
   // The `…::S::entered` events of the element's visible-states system (VS_O__), built once.
   const std::vector<std::string>* visibleStateEventsOf(const ast::Decl* element);
   void indexElements();
+  // The parts of every machine element (machine_parts.h), gathered once.
+  const std::vector<MachineParts>& machineParts();
+  // The events of a memory or clock channel of some machine; false if `name` is none.
+  bool partChannelEvents(std::string_view name, std::vector<std::vector<csp::Value>>& out);
+  // The finite domain of the instantiation at hand (for the carriers of memory channels), built
+  // on first use; null if the instantiation fails.
+  const semantics::ValueDomain* domain();
 
   const sema::Project& project_;
   BuildRequest base_;
@@ -53,6 +64,9 @@ class ModelResolver final : public csp::ModelResolver {
   bool channelsIndexed_ = false;
   std::vector<BuiltSystem> keep_;  // instantiations of the processes handed out
   std::vector<std::string> warnings_;
+  std::optional<std::vector<MachineParts>> parts_;
+  std::unique_ptr<semantics::Instantiation> partsInstantiation_;
+  bool partsInstantiationTried_ = false;
 };
 
 // `test1::S::a.in.0` → `test1::S::a`; the fields after it, `in` and `0`.
