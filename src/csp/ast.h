@@ -18,6 +18,7 @@ struct Expr {
     Int,         // num
     Bool,        // num = 0/1
     String,      // name holds the contents
+    Char,        // num holds the character's byte ('a')
     Name,        // name (possibly qualified a::b)
     Unary,       // name = "-", "not", "#"; kids[0]
     Binary,      // name = operator spelling ("+", "and", "==", "^", ...); kids[0], kids[1]

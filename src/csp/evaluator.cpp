@@ -208,6 +208,16 @@ struct Evaluator::Impl {
 
   // eval() itself stays small: every case with locals lives in its own non-inlined function, so
   // that a deep recursion costs little stack per level.
+  // A string as the sequence of its characters (any other value as it is): the sequence
+  // operators and patterns read strings so, as FDR does.
+  static Value characters(const Value& v) {
+    if (v.kind != Value::Kind::String) return v;
+    Value out;
+    out.kind = Value::Kind::Seq;
+    for (char c : v.text) out.items.push_back(Value::character(c));
+    return out;
+  }
+
   Value eval(const Expr& e, const Env& env) {
     DepthGuard guard(depth);
     if (depth > depthLimit || stackUsed() > kStackBudget) tooDeep(e);
@@ -215,6 +225,7 @@ struct Evaluator::Impl {
       case Expr::Kind::Int: return Value::integer(e.num);
       case Expr::Kind::Bool: return Value::boolean(e.num != 0);
       case Expr::Kind::String: return Value::string(e.name);
+      case Expr::Kind::Char: return Value::character(static_cast<char>(e.num));
       case Expr::Kind::Name: return lookup(e.name, env, e.range);
       case Expr::Kind::Unary: return unary(e, env);
       case Expr::Kind::Binary: return binary(e, env);
@@ -351,7 +362,7 @@ struct Evaluator::Impl {
     const Expr& a = *e.kids[0];
     if (e.name == "-") return Value::integer(-integer(a, env, "the operand of '-'"));
     if (e.name == "not") return Value::boolean(!boolean(a, env, "the operand of 'not'"));
-    Value s = eval(a, env);  // '#'
+    Value s = characters(eval(a, env));  // '#'
     if (!s.isSeq() && !s.isSet()) fail(a.range, "'#' needs a sequence, but this is " + std::string(kindName(s.kind)));
     return Value::integer(static_cast<int64_t>(s.items.size()));
   }
@@ -367,11 +378,11 @@ struct Evaluator::Impl {
       return Value::boolean((a == b) == (op == "=="));
     }
     if (op == "^") {
-      Value a = eval(l, env), b = eval(r, env);
+      Value a = characters(eval(l, env)), b = characters(eval(r, env));
       if (!a.isSeq()) fail(l.range, "'^' concatenates sequences, but the left operand is " + std::string(kindName(a.kind)));
       if (!b.isSeq()) fail(r.range, "'^' concatenates sequences, but the right operand is " + std::string(kindName(b.kind)));
       for (auto& x : b.items) a.items.push_back(std::move(x));
-      return a;
+      return Value::seq(std::move(a.items));
     }
     std::string what = "the operands of '" + op + "'";
     int64_t a = integer(l, env, what), b = integer(r, env, what);
@@ -416,7 +427,7 @@ struct Evaluator::Impl {
       if (boolean(s, env, "a condition of the comprehension")) comprehension(e, stmt + 1, env, out);
       return;
     }
-    Value source = eval(*s.kids[1], env);
+    Value source = characters(eval(*s.kids[1], env));
     if (!source.isSet() && !source.isSeq())
       fail(s.kids[1]->range, "a generator draws from a set or sequence, but this is " + std::string(kindName(source.kind)));
     for (const Value& x : source.items) {
@@ -441,9 +452,11 @@ struct Evaluator::Impl {
       case Expr::Kind::Int: return v.isInt() && v.num == p.num;
       case Expr::Kind::Bool: return v.isBool() && v.num == p.num;
       case Expr::Kind::String: return v.kind == Value::Kind::String && v.text == p.name;
+      case Expr::Kind::Char: return v.kind == Value::Kind::Char && v.num == p.num;
       case Expr::Kind::Tuple:
       case Expr::Kind::SeqLit:
       case Expr::Kind::Dot: {
+        if (p.kind == Expr::Kind::SeqLit && v.kind == Value::Kind::String) return match(p, characters(v), b);
         auto want = p.kind == Expr::Kind::Tuple ? Value::Kind::Tuple : p.kind == Expr::Kind::SeqLit ? Value::Kind::Seq : Value::Kind::Dot;
         if (v.kind != want || v.items.size() != p.kids.size()) return false;
         for (size_t i = 0; i < p.kids.size(); ++i)
@@ -472,6 +485,7 @@ struct Evaluator::Impl {
     }
   }
   bool matchConcat(const Expr& p, const Value& v, Bindings& b) {
+    if (v.kind == Value::Kind::String) return matchConcat(p, characters(v), b);
     if (!v.isSeq()) return false;
     std::vector<const Expr*> parts;
     concatParts(p, parts);
@@ -539,6 +553,13 @@ struct Evaluator::Impl {
   }
 
   Value builtin(const std::string& fn, const std::vector<Value>& args, const Expr& at) {
+    // The sequence functions see a string as the sequence of its characters.
+    if ((fn == "set" || fn == "null" || fn == "length" || fn == "head" || fn == "tail" || fn == "concat" || fn == "elem") &&
+        std::any_of(args.begin(), args.end(), [](const Value& v) { return v.kind == Value::Kind::String; })) {
+      std::vector<Value> expanded;
+      for (const auto& v : args) expanded.push_back(characters(v));
+      return builtin(fn, expanded, at);
+    }
     auto arity = [&](size_t n) {
       if (args.size() != n)
         fail(at.range, "'" + fn + "' takes " + std::to_string(n) + " argument(s), but " + std::to_string(args.size()) + " were given");
@@ -621,7 +642,8 @@ struct Evaluator::Impl {
     if (fn == "concat") {
       arity(1);
       std::vector<Value> out;
-      for (const auto& part : argOf(args, 0, K::Seq, fn, at).items) {
+      for (const auto& item : argOf(args, 0, K::Seq, fn, at).items) {
+        const Value part = characters(item);
         if (!part.isSeq()) fail(at.range, "'concat' needs a sequence of sequences, but it contains " + toString(part));
         out.insert(out.end(), part.items.begin(), part.items.end());
       }

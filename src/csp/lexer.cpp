@@ -114,6 +114,22 @@ std::vector<Token> lex(FileId file, std::string_view text, uint32_t baseOffset, 
       push({Tok::Number, std::string(text.substr(start, i - start)), range(start, i)}, start);
       continue;
     }
+    // A character literal 'c' (or '\c' for a quote, backslash or n/t): a quote never starts a
+    // name (it only continues one, x'), so this cannot be a primed name.
+    if (c == '\'') {
+      size_t close = i + 2;
+      char ch = i + 1 < n ? text[i + 1] : '\0';
+      if (ch == '\\' && i + 2 < n) {
+        char esc = text[i + 2];
+        ch = esc == 'n' ? '\n' : esc == 't' ? '\t' : esc;
+        close = i + 3;
+      }
+      if (close < n && text[close] == '\'' && text[i + 1] != '\n') {
+        i = close + 1;
+        push({Tok::Char, std::string(1, ch), range(start, i)}, start);
+        continue;
+      }
+    }
     if (c == '"') {
       ++i;
       while (i < n && text[i] != '"' && text[i] != '\n') ++i;

@@ -16,6 +16,7 @@ enum class Tok {
   Ident,    // letters, digits, '_', '\'' and '::' qualification: test3::OP_op::a
   Number,   // decimal integer
   String,   // "..." (text holds the raw contents without quotes)
+  Char,     // 'c' or '\c' (text holds the one character)
   Keyword,  // reserved words, see isKeyword()
   Op,       // operators and punctuation; text holds the spelling
 };

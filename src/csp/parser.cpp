@@ -148,7 +148,7 @@ class Parser {
   }
 
   static bool canEndExpression(const Token& t) {
-    if (t.kind == Tok::Ident || t.kind == Tok::Number || t.kind == Tok::String) return true;
+    if (t.kind == Tok::Ident || t.kind == Tok::Number || t.kind == Tok::String || t.kind == Tok::Char) return true;
     if (t.isKw("true") || t.isKw("false")) return true;
     return closesBracket(t) || t.isOp(">");
   }
@@ -436,7 +436,7 @@ class Parser {
   // <x | x <- s, x > 3>); before ',', '^', ')' or the end it closes the sequence.
   bool operandFollows() const {
     const Token& t = peek(1);
-    return t.kind == Tok::Number || t.kind == Tok::Ident || t.kind == Tok::String || t.isOp("(") || t.isOp("{") ||
+    return t.kind == Tok::Number || t.kind == Tok::Ident || t.kind == Tok::String || t.kind == Tok::Char || t.isOp("(") || t.isOp("{") ||
            t.isOp("#") || t.isKw("true") || t.isKw("false");
   }
 
@@ -555,6 +555,11 @@ class Parser {
       case Tok::String: {
         auto e = make(Expr::Kind::String, start);
         e->name = next().text;
+        return e;
+      }
+      case Tok::Char: {
+        auto e = make(Expr::Kind::Char, start);
+        e->num = static_cast<unsigned char>(next().text[0]);
         return e;
       }
       case Tok::Ident: {

@@ -22,6 +22,12 @@ Value Value::string(std::string s) {
   v.text = std::move(s);
   return v;
 }
+Value Value::character(char c) {
+  Value v;
+  v.kind = Kind::Char;
+  v.num = static_cast<unsigned char>(c);
+  return v;
+}
 Value Value::name(std::string n) {
   Value v;
   v.kind = Kind::Name;
@@ -43,6 +49,11 @@ Value Value::set(std::vector<Value> items) {
   return v;
 }
 Value Value::seq(std::vector<Value> items) {
+  if (!items.empty() && std::all_of(items.begin(), items.end(), [](const Value& x) { return x.kind == Kind::Char; })) {
+    std::string text;
+    for (const auto& c : items) text.push_back(static_cast<char>(c.num));
+    return string(std::move(text));
+  }
   Value v;
   v.kind = Kind::Seq;
   v.items = std::move(items);
@@ -74,6 +85,7 @@ int compare(const Value& a, const Value& b) {
   switch (a.kind) {
     case Value::Kind::Int:
     case Value::Kind::Bool:
+    case Value::Kind::Char:
       return a.num < b.num ? -1 : a.num > b.num ? 1 : 0;
     case Value::Kind::String:
     case Value::Kind::Name:
@@ -100,6 +112,7 @@ const char* kindName(Value::Kind k) {
     case Value::Kind::Dot: return "a dotted value";
     case Value::Kind::Name: return "a constructor";
     case Value::Kind::Func: return "a function";
+    case Value::Kind::Char: return "a character";
   }
   return "a value";
 }
@@ -133,6 +146,11 @@ void append(std::string& out, const Value& v) {
     case Value::Kind::Seq: wrap(out, v.items, '<', '>'); return;
     case Value::Kind::Dot: appendAll(out, v.items, "."); return;
     case Value::Kind::Func: out.append("<function>"); return;
+    case Value::Kind::Char:
+      out.push_back('\'');
+      out.push_back(static_cast<char>(v.num));
+      out.push_back('\'');
+      return;
   }
 }
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
-// Values of the CSPM evaluator: integers, booleans, strings, tuples, finite sets (kept sorted and
+// Values of the CSPM evaluator: integers, booleans, characters, strings (a non-empty string is the
+// one representation of a sequence of characters), tuples, finite sets (kept sorted and
 // without duplicates), sequences, dotted values (a datatype constructor or channel with its
 // fields, A.1) and functions.
 #include <cstdint>
@@ -12,9 +13,9 @@ namespace rc::csp {
 struct Function;  // defined by the evaluator
 
 struct Value {
-  enum class Kind { Int, Bool, String, Tuple, Set, Seq, Name, Dot, Func };
+  enum class Kind { Int, Bool, String, Tuple, Set, Seq, Name, Dot, Func, Char };
   Kind kind = Kind::Int;
-  int64_t num = 0;                       // Int, Bool (0/1)
+  int64_t num = 0;                       // Int, Bool (0/1), Char (its byte)
   std::string text;                      // String; Name (constructor or channel)
   std::vector<Value> items;              // Tuple, Set (sorted, unique), Seq, Dot (head first)
   std::shared_ptr<const Function> func;  // Func
@@ -22,9 +23,11 @@ struct Value {
   static Value integer(int64_t n);
   static Value boolean(bool b);
   static Value string(std::string s);
+  static Value character(char c);
   static Value name(std::string n);
   static Value tuple(std::vector<Value> v);
   static Value set(std::vector<Value> v);  // sorts and removes duplicates
+  // A non-empty sequence of characters is the string of them (FDR: "ab" == <'a', 'b'>).
   static Value seq(std::vector<Value> v);
   static Value dot(std::vector<Value> v);  // flattens nested dots
   static Value function(std::shared_ptr<const Function> f);

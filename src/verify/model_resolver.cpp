@@ -44,6 +44,8 @@ csp::Value fieldValue(const std::string& text) {
     if (text.front() == '<' && text.back() == '>') return csp::Value::seq(itemsOf(inner));
     if (text.front() == '{' && text.back() == '}') return csp::Value::set(itemsOf(inner));
   }
+  // A string (`"ab"`, as toEventString writes one) is a CSPM string, so that `e!"ab"` meets it.
+  if (text.size() >= 2 && text.front() == '"' && text.back() == '"') return csp::Value::string(text.substr(1, text.size() - 2));
   if (text == "true") return csp::Value::boolean(true);
   if (text == "false") return csp::Value::boolean(false);
   bool numeric = !text.empty();
