@@ -251,8 +251,11 @@ Value ValueDomain::defaultValue(const sema::Type* type) const {
       return Value::boolean(true);  // semantics.md §3: booleans default to true
     case TypeKind::String:
       return Value::string("");
-    case TypeKind::Enum:
-      return Value::enumLiteral(type->decl, 0);
+    case TypeKind::Enum: {  // the first literal, with its parameters' defaults
+      std::vector<Value> args;
+      for (const sema::Type* t : literalParameterTypes(model_, type->decl, 0)) args.push_back(defaultValue(t));
+      return Value::enumLiteral(type->decl, 0, std::move(args));
+    }
     case TypeKind::Given: {
       Value v;
       v.kind = ValueKind::Given;
@@ -308,6 +311,12 @@ Value ValueDomain::coerce(const sema::Type* type, Value v) const {
       if (v.kind == ValueKind::Tuple && v.elems.size() == type->args.size())
         for (size_t k = 0; k < v.elems.size(); ++k) v.elems[k] = coerce(type->args[k], std::move(v.elems[k]));
       return v;
+    case TypeKind::Enum:
+      if (v.kind == ValueKind::Enum && !v.elems.empty()) {
+        const auto params = literalParameterTypes(model_, type->decl, v.i);
+        for (size_t k = 0; k < v.elems.size() && k < params.size(); ++k) v.elems[k] = coerce(params[k], std::move(v.elems[k]));
+      }
+      return v;
     case TypeKind::Function:
     case TypeKind::Relation:
       if (v.kind == ValueKind::Set) {
@@ -346,8 +355,14 @@ bool ValueDomain::contains(const sema::Type* type, const Value& v) const {
     case TypeKind::Boolean: return v.kind == ValueKind::Bool;
     case TypeKind::Enum: {
       const auto* e = ast::as<ast::EnumDecl>(type->decl);
-      return v.kind == ValueKind::Enum && v.decl == type->decl && e && v.i >= 0 &&
-             static_cast<size_t>(v.i) < e->literals.size();
+      if (!(v.kind == ValueKind::Enum && v.decl == type->decl && e && v.i >= 0 &&
+            static_cast<size_t>(v.i) < e->literals.size()))
+        return false;
+      const auto params = literalParameterTypes(model_, type->decl, v.i);
+      if (params.size() != v.elems.size()) return false;
+      for (size_t k = 0; k < params.size(); ++k)
+        if (!contains(params[k], v.elems[k])) return false;
+      return true;
     }
     case TypeKind::Given:
       return v.kind == ValueKind::Given && v.decl == type->decl && v.i >= 0 &&
@@ -442,11 +457,30 @@ bool ValueDomain::build(const sema::Type* type, std::size_t limit, std::vector<V
       const auto* e = ast::as<ast::EnumDecl>(type->decl);
       if (!e) break;
       for (size_t k = 0; k < e->literals.size(); ++k) {
-        if (!e->literals[k]->params.empty()) {
-          error = "enumeration literal " + e->literals[k]->name.text + " with parameters is not supported";
-          return false;
+        // A literal with parameters stands for one value per combination of its arguments.
+        const auto params = literalParameterTypes(model_, type->decl, static_cast<std::int64_t>(k));
+        std::vector<const std::vector<Value>*> carriers;
+        std::size_t total = 1;
+        for (const sema::Type* p : params) {
+          const auto* c = p ? sub(p) : nullptr;
+          if (!c) {
+            if (!p) error = "a parameter of enumeration literal " + e->literals[k]->name.text + " without a type";
+            return false;
+          }
+          carriers.push_back(c);
+          total = mulCap(total, c->size(), limit);
         }
-        out.push_back(Value::enumLiteral(type->decl, static_cast<std::int64_t>(k)));
+        if (out.size() + total > limit) return tooLarge(out.size() + total);
+        std::vector<size_t> idx(params.size(), 0);
+        for (std::size_t n = 0; n < total; ++n) {
+          std::vector<Value> args;
+          for (size_t a = 0; a < params.size(); ++a) args.push_back((*carriers[a])[idx[a]]);
+          out.push_back(Value::enumLiteral(type->decl, static_cast<std::int64_t>(k), std::move(args)));
+          for (size_t a = params.size(); a-- > 0;) {  // odometer, last argument fastest
+            if (++idx[a] < carriers[a]->size()) break;
+            idx[a] = 0;
+          }
+        }
       }
       return true;
     }

@@ -71,15 +71,13 @@ std::optional<Value> ValueDomain::finiteMember(const sema::Type* type, const Val
     case TypeKind::Enum: {
       const auto* e = ast::as<ast::EnumDecl>(type->decl);
       if (!e) return std::nullopt;
-      for (const auto& literal : e->literals)
-        if (!literal->params.empty()) {
-          if (error) *error = "enumeration literal " + literal->name.text + " with parameters is not supported";
-          return std::nullopt;
-        }
       if (v.kind != ValueKind::Enum || v.decl != type->decl || v.i < 0 ||
           static_cast<std::size_t>(v.i) >= e->literals.size())
         return std::nullopt;
-      return v;
+      // A literal with parameters: each argument a member of its parameter's type.
+      const auto params = literalParameterTypes(model_, type->decl, v.i);
+      if (params.size() != v.elems.size() || !all(params, elems)) return std::nullopt;
+      return Value::enumLiteral(type->decl, v.i, std::move(elems));
     }
     case TypeKind::Given:
       if (v.kind != ValueKind::Given || v.decl != type->decl || v.i < 0 ||

@@ -137,6 +137,7 @@ class EvalWalk {
 
   EvalStatus name(const ast::Expr& e, Value& out);
   EvalStatus enumLiteral(const ast::Decl* d, const ast::Expr& e, Value& out);
+  EvalStatus constructLiteral(const ast::EnumLiteralDecl* lit, std::vector<Value> args, const ast::Expr& e, Value& out);
   EvalStatus unary(const ast::Expr& e, Value& out);
   EvalStatus binary(const ast::Expr& e, Value& out);
   EvalStatus call(const ast::Expr& e, Value& out);
@@ -334,6 +335,24 @@ EvalStatus EvalWalk::eval(const ast::Expr& e, Value& out) {
   return error("unsupported expression", e);
 }
 
+// `Enum::go(1)`: a literal with parameters applied to its arguments (each in its parameter's
+// representation, as coerce gives it).
+EvalStatus EvalWalk::constructLiteral(const ast::EnumLiteralDecl* lit, std::vector<Value> args, const ast::Expr& e,
+                                      Value& out) {
+  const auto* en = ast::as<ast::EnumDecl>(model_.parentOf(*lit));
+  if (!en) return error("enumeration literal without enumeration", e);
+  for (size_t k = 0; k < en->literals.size(); ++k)
+    if (en->literals[k].get() == lit) {
+      const auto params = literalParameterTypes(model_, en, static_cast<std::int64_t>(k));
+      if (params.size() != args.size())
+        return error("enumeration literal " + lit->name.text + " takes " + std::to_string(params.size()) + " argument(s)", e);
+      for (size_t a = 0; a < args.size(); ++a) args[a] = dom_.coerce(params[a], std::move(args[a]));
+      out = Value::enumLiteral(en, static_cast<std::int64_t>(k), std::move(args));
+      return EvalStatus::Ok;
+    }
+  return error("enumeration literal not found in its enumeration", e);
+}
+
 EvalStatus EvalWalk::enumLiteral(const ast::Decl* d, const ast::Expr& e, Value& out) {
   const auto* lit = ast::as<ast::EnumLiteralDecl>(d);
   if (!lit) return error("unresolved enumeration literal " + e.name.str(), e);
@@ -341,7 +360,8 @@ EvalStatus EvalWalk::enumLiteral(const ast::Decl* d, const ast::Expr& e, Value& 
   if (!en) return error("enumeration literal without enumeration", e);
   for (size_t k = 0; k < en->literals.size(); ++k)
     if (en->literals[k].get() == lit) {
-      if (!lit->params.empty()) return error("enumeration literals with parameters are not supported", e);
+      if (!lit->params.empty())
+        return error("enumeration literal " + lit->name.text + " has parameters: give its arguments, " + lit->name.text + "(…)", e);
       out = Value::enumLiteral(en, static_cast<std::int64_t>(k));
       return EvalStatus::Ok;
     }
@@ -675,6 +695,9 @@ EvalStatus EvalWalk::call(const ast::Expr& e, Value& out) {
   std::vector<Value> args;
   if (EvalStatus s = evalAll(e.ops, 1, args); s != EvalStatus::Ok) return s;
   if (callee->kind == ast::ExprKind::Lambda) return applyLambda(*callee, args, e, out);
+  if (callee->kind == ast::ExprKind::EnumLit)  // `Enum::go(1)`
+    if (const auto* lit = ast::as<ast::EnumLiteralDecl>(impl_.resolve(*callee, model_).target))
+      return constructLiteral(lit, std::move(args), e, out);
   if (callee->kind == ast::ExprKind::NameRef) {
     if (const ast::Name* b = model_.binderOf(callee->name)) {
       for (size_t k = impl_.scope.size(); k-- > 0;)
@@ -696,8 +719,7 @@ EvalStatus EvalWalk::call(const ast::Expr& e, Value& out) {
         if (s != EvalStatus::Ok) return fail(s, why, e.range);
         return EvalStatus::Ok;
       }
-      if (ast::isa<ast::EnumLiteralDecl>(*d))
-        return error("enumeration literals with parameters are not supported", e);
+      if (const auto* lit = ast::as<ast::EnumLiteralDecl>(d)) return constructLiteral(lit, std::move(args), e, out);
     }
   }
   // A function- or relation-valued expression applied to its arguments.

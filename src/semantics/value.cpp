@@ -17,12 +17,21 @@
 
 namespace rc::semantics {
 
-Value Value::enumLiteral(const ast::Decl* enumDecl, std::int64_t index) {
+Value Value::enumLiteral(const ast::Decl* enumDecl, std::int64_t index, std::vector<Value> args) {
   Value v;
   v.kind = ValueKind::Enum;
   v.decl = enumDecl;
   v.i = index;
+  v.elems = std::move(args);
   return v;
+}
+
+std::vector<const sema::Type*> literalParameterTypes(const sema::Model& model, const ast::Decl* enumDecl, std::int64_t index) {
+  std::vector<const sema::Type*> out;
+  const auto* e = ast::as<ast::EnumDecl>(enumDecl);
+  if (!e || index < 0 || static_cast<std::size_t>(index) >= e->literals.size()) return out;
+  for (const auto& p : e->literals[static_cast<std::size_t>(index)]->params) out.push_back(p ? model.typeOf(*p) : nullptr);
+  return out;
 }
 
 Value Value::tuple(std::vector<Value> elems) {
@@ -89,9 +98,14 @@ int compare(const Value& a, const Value& b) {
     case ValueKind::Bool:
     case ValueKind::Given:
       return cmp3(a.i, b.i);
-    case ValueKind::Enum:
+    case ValueKind::Enum: {
       if (a.decl != b.decl) return std::less<const ast::Decl*>()(a.decl, b.decl) ? -1 : 1;
-      return cmp3(a.i, b.i);
+      if (int c = cmp3(a.i, b.i)) return c;
+      size_t n = std::min(a.elems.size(), b.elems.size());  // a literal's arguments
+      for (size_t k = 0; k < n; ++k)
+        if (int c = compare(a.elems[k], b.elems[k])) return c;
+      return cmp3(a.elems.size(), b.elems.size());
+    }
     case ValueKind::Record:
       if (a.decl != b.decl) return std::less<const ast::Decl*>()(a.decl, b.decl) ? -1 : 1;
       [[fallthrough]];
@@ -271,9 +285,25 @@ std::optional<Value> parseEventValue(std::string_view text, const sema::Type* ty
     case sema::TypeKind::Enum: {
       const auto* e = ast::as<ast::EnumDecl>(type->decl);
       if (!e) return std::nullopt;
-      for (std::size_t k = 0; k < e->literals.size(); ++k)
-        if (enumLiteralEventName(type->decl, static_cast<std::int64_t>(k), model) == text)
-          return Value::enumLiteral(type->decl, static_cast<std::int64_t>(k));
+      for (std::size_t k = 0; k < e->literals.size(); ++k) {
+        const std::string name = enumLiteralEventName(type->decl, static_cast<std::int64_t>(k), model);
+        if (e->literals[k]->params.empty()) {
+          if (name == text) return Value::enumLiteral(type->decl, static_cast<std::int64_t>(k));
+          continue;
+        }
+        // `Pkg_Enum_go.1.true`: the literal, then one field per parameter.
+        if (text.size() <= name.size() || text.compare(0, name.size(), name) != 0 || text[name.size()] != '.') continue;
+        auto fields = splitOutsideBrackets(text.substr(name.size() + 1), '.');
+        auto types = literalParameterTypes(model, type->decl, static_cast<std::int64_t>(k));
+        if (fields.size() != types.size()) continue;
+        std::vector<Value> args;
+        for (std::size_t f = 0; f < fields.size(); ++f) {
+          auto a = parseEventValue(fields[f], types[f], model, concreteReals);
+          if (!a) return std::nullopt;
+          args.push_back(std::move(*a));
+        }
+        return Value::enumLiteral(type->decl, static_cast<std::int64_t>(k), std::move(args));
+      }
       return std::nullopt;
     }
     case sema::TypeKind::Given: {
@@ -345,7 +375,14 @@ std::string toEventString(const Value& v, const sema::Model& model) {
     case ValueKind::Int: return std::to_string(v.i);
     case ValueKind::Real: return realText(v.r);
     case ValueKind::Bool: return v.i ? "true" : "false";
-    case ValueKind::Enum: return enumLiteralEventName(v.decl, v.i, model);
+    case ValueKind::Enum:
+      // A literal with parameters is a datatype constructor with fields: `Pkg_Enum_go.1`.
+      out = enumLiteralEventName(v.decl, v.i, model);
+      for (const Value& a : v.elems) {
+        out += '.';
+        out += toEventString(a, model);
+      }
+      return out;
     case ValueKind::Given:
       // RoboTool leaves the carrier of a given type to the user's CSP, which writes integers
       // (`nametype Pkg_Chem = {0,1}` in AutonomousChemicalDetector): the k-th value is k.
@@ -388,7 +425,14 @@ std::string toSourceString(const Value& v) {
     case ValueKind::Bool: return v.i ? "true" : "false";
     case ValueKind::Enum: {
       const ast::EnumLiteralDecl* lit = literalOf(v);
-      return lit ? v.decl->name.text + "::" + lit->name.text : "?";
+      if (!lit) return "?";
+      out = v.decl->name.text + "::" + lit->name.text;
+      if (!v.elems.empty()) {
+        out += '(';
+        joinSource(out, v.elems);
+        out += ')';
+      }
+      return out;
     }
     case ValueKind::Given: return (v.decl ? v.decl->name.text : std::string("T")) + "#" + std::to_string(v.i);
     case ValueKind::Tuple:
@@ -490,8 +534,13 @@ struct Decoder {
       }
       case TypeKind::Boolean:
         return Value::boolean(readUnsigned(b) != 0);
-      case TypeKind::Enum:
-        return Value::enumLiteral(t->decl, static_cast<std::int64_t>(readUnsigned(b)));
+      case TypeKind::Enum: {
+        const auto index = static_cast<std::int64_t>(readUnsigned(b));
+        std::vector<Value> args;
+        if (model)
+          for (const sema::Type* p : literalParameterTypes(*model, t->decl, index)) args.push_back(read(p, b));
+        return Value::enumLiteral(t->decl, index, std::move(args));
+      }
       case TypeKind::Given: {
         Value v;
         v.kind = ValueKind::Given;
@@ -566,9 +615,12 @@ void encodeValue(const Value& v, std::string& out) {
       return;
     }
     case ValueKind::Bool:
-    case ValueKind::Enum:
     case ValueKind::Given:
       putVarint(static_cast<std::uint64_t>(v.i), out);
+      return;
+    case ValueKind::Enum:  // the literal, then its arguments (each by its parameter's type)
+      putVarint(static_cast<std::uint64_t>(v.i), out);
+      for (const Value& e : v.elems) encodeValue(e, out);
       return;
     case ValueKind::Set:
     case ValueKind::Seq:

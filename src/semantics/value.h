@@ -23,7 +23,8 @@ enum class ValueKind : std::uint8_t {
   Int,     // nat, int, and real in the finite domain; `i`
   Real,    // real in the concrete domain; `r`
   Bool,    // `i` is 0 or 1
-  Enum,    // `i` = index of the literal in its EnumDecl; `decl` = the EnumDecl
+  Enum,    // `i` = index of the literal in its EnumDecl; `decl` = the EnumDecl; elems = the
+           // arguments of a literal with parameters (`go(1)`), empty otherwise
   Given,   // a value of a given type `type T`: `i` = index in its finite carrier
   Tuple,   // elems = components (also products and maplets)
   Record,  // elems = fields in declaration order; `decl` = the RecordDecl
@@ -43,7 +44,7 @@ struct Value {
   static Value real(double d) { Value v; v.kind = ValueKind::Real; v.r = d; return v; }
   static Value boolean(bool b) { Value v; v.kind = ValueKind::Bool; v.i = b; return v; }
   static Value unit() { Value v; v.kind = ValueKind::Unit; return v; }
-  static Value enumLiteral(const ast::Decl* enumDecl, std::int64_t index);
+  static Value enumLiteral(const ast::Decl* enumDecl, std::int64_t index, std::vector<Value> args = {});
   static Value tuple(std::vector<Value> elems);
   static Value record(const ast::Decl* recordDecl, std::vector<Value> fields);
   static Value set(std::vector<Value> elems);  // sorts and removes duplicates
@@ -73,6 +74,8 @@ std::string toEventString(const Value& v, const sema::Model& model);
 // The parts of an event name or value spelling separated by `sep` outside brackets: `(1, 2)`,
 // `<0, 1>` and `{…}` stay whole. Leading spaces of each part are dropped (`(a, b)` → `a`, `b`).
 std::vector<std::string_view> splitOutsideBrackets(std::string_view text, char sep);
+// The types of the parameters of an enumeration literal (`go(nat)`: nat); empty for a plain one.
+std::vector<const sema::Type*> literalParameterTypes(const sema::Model& model, const ast::Decl* enumDecl, std::int64_t index);
 
 // The inverse of toEventString for a value of `type` (bool, nat, int, real, enumerations, given
 // types, and tuples, records, sequences and sets of those): the value a recorded trace spells

@@ -224,15 +224,33 @@ std::optional<csp::Value> ModelResolver::value(std::string_view name) {
     for (const auto& it : f->items)
       if (const auto* e = ast::as<ast::EnumDecl>(it.get())) {
         std::vector<csp::Value> literals;
+        auto qn = model.qualifiedName.find(e);
+        const bool isEnum = qn != model.qualifiedName.end() && semantics::mangleQualifiedName(qn->second) == name;
         for (std::size_t k = 0; k < e->literals.size(); ++k) {
           std::string literal = semantics::enumLiteralEventName(e, static_cast<std::int64_t>(k), model);
           if (literal == name) return csp::Value::name(literal);
-          literals.push_back(csp::Value::name(literal));
+          if (!isEnum) continue;
+          // A literal with parameters is a constructor: one dotted value per argument tuple
+          // (`Pkg_Enum_go.0`, …), over its parameters' carriers.
+          const auto params = semantics::literalParameterTypes(model, e, static_cast<std::int64_t>(k));
+          std::vector<std::vector<csp::Value>> tuples = {{csp::Value::name(literal)}};
+          for (const sema::Type* p : params) {
+            const semantics::ValueDomain* d = domain();
+            std::string error;
+            const auto* carrier = d && p ? d->carrier(p, &error) : nullptr;
+            if (!carrier) return std::nullopt;
+            std::vector<std::vector<csp::Value>> next;
+            for (const auto& t : tuples)
+              for (const auto& v : *carrier) {
+                next.push_back(t);
+                next.back().push_back(fieldValue(semantics::toEventString(v, model)));
+              }
+            tuples = std::move(next);
+          }
+          for (auto& t : tuples) literals.push_back(t.size() == 1 ? t[0] : csp::Value::dot(std::move(t)));
         }
-        // The enumeration itself (`Pkg_Enum`): the set of its literals, as RoboTool's datatype.
-        auto qn = model.qualifiedName.find(e);
-        if (qn != model.qualifiedName.end() && semantics::mangleQualifiedName(qn->second) == name)
-          return csp::Value::set(std::move(literals));
+        // The enumeration itself (`Pkg_Enum`): the set of its values, as RoboTool's datatype.
+        if (isEnum) return csp::Value::set(std::move(literals));
       }
   return std::nullopt;
 }
