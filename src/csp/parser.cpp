@@ -519,7 +519,8 @@ class Parser {
       e->kids.push_back(std::move(first));
       do {
         auto stmt = expr();
-        if (acceptOp("<-")) {
+        // `x <- S`, or the older `x : S` that RoboTool's core_timed_defs.csp writes.
+        if (acceptOp("<-") || acceptOp(":")) {
           auto g = make(Expr::Kind::Generator, stmt->range);
           g->kids.push_back(std::move(stmt));
           g->kids.push_back(expr());

@@ -175,3 +175,18 @@ TEST(CspEvaluator, ProcessesAreKeptUnparsed) {
 
 }  // namespace
 }  // namespace rc::csp::test
+
+namespace rc::csp::test {
+namespace {
+
+// `{e | x : S}`: the generator form RoboTool's core_timed_defs.csp writes (`order = {(x,ref.x) |
+// x:union(Sigma,{tock,tick})}`), the same as `x <- S`.
+TEST(CspEvaluator, ColonGeneratorsAreGenerators) {
+  Loaded l("A = {(x, x + 1) | x : {1, 2}}\nB = <x * 2 | x : <1, 2>, x > 1>\n");
+  ASSERT_TRUE(l.diags.all().empty()) << l.firstMessage();
+  EXPECT_EQ(l.value("A"), "{(1, 2), (2, 3)}");
+  EXPECT_EQ(l.value("B"), "<4>");
+}
+
+}  // namespace
+}  // namespace rc::csp::test
