@@ -142,6 +142,22 @@ TEST(Generator, ReportsUnsupportedConstructsWithTheirPlace) {
   EXPECT_EQ(lc.line, 7u);  // the `var` line
 }
 
+// An enumeration literal with parameters has no representation in the runtime yet: refused at
+// the literal (decisions.md 51), not somewhere in the code that uses it.
+TEST(Generator, RefusesEnumerationLiteralsWithParametersAtTheLiteral) {
+  std::string text = kSmall;
+  text.replace(text.find("function f"), 10, "enumeration Cmd { stop go(nat) }\nfunction f");
+  auto g = generate(text);
+  EXPECT_FALSE(g->ok);
+  ASSERT_TRUE(g->diags.hasErrors());
+  const Diagnostic& d = g->diags.all().front();
+  EXPECT_EQ(d.code, "GEN1");
+  EXPECT_NE(d.message.find("enumeration literals with parameters yet ('go' of 'Cmd')"), std::string::npos) << d.message;
+  auto lc = g->project->sources.lineCol(d.range.file, d.range.begin);
+  EXPECT_EQ(lc.line, 4u);
+  EXPECT_EQ(lc.column, 24u);  // `go`
+}
+
 // A function the generator cannot write is reported once, at its first call, by name and type.
 TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   std::string text = kSmall;
