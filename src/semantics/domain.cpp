@@ -368,6 +368,8 @@ bool ValueDomain::contains(const sema::Type* type, const Value& v) const {
       return v.kind == ValueKind::Given && v.decl == type->decl && v.i >= 0 &&
              (!finite || static_cast<size_t>(v.i) < givenSize(type->decl));
     case TypeKind::String:
+      if (finite && bounds_.stringValues)
+        return v.isString() && std::binary_search(bounds_.stringValues->begin(), bounds_.stringValues->end(), v.stringText());
       return v.isString() && (!finite || v.elems.size() <= bounds_.seqMaxLength ||
                               std::binary_search(bounds_.stringLiterals.begin(), bounds_.stringLiterals.end(), v.stringText()));
     case TypeKind::Set:
@@ -582,6 +584,11 @@ bool ValueDomain::build(const sema::Type* type, std::size_t limit, std::vector<V
       if (!finite) {
         error = "the type " + sema::typeToString(type) + " is infinite in the concrete domain";
         return false;
+      }
+      if (type->kind == TypeKind::String && bounds_.stringValues) {  // exactly core_string
+        if (bounds_.stringValues->size() > limit) return tooLarge(bounds_.stringValues->size());
+        for (const std::string& text : *bounds_.stringValues) out.push_back(Value::string(text));
+        break;
       }
       std::vector<Value> base;
       if (type->kind == TypeKind::Seq) {

@@ -36,6 +36,9 @@ struct Bounds {
                                     // leaves given types to the user)
   std::string stringChars = "ab";   // the characters of the finite `string` carrier
   std::vector<std::string> stringLiterals;  // the model's string literals, also in the carrier
+  // `core_string` given by CSP or --set (`nametype core_string = LSeq({'a'}, 1)`): exactly these
+  // strings, sorted, replace the default carrier above (literals and all).
+  std::optional<std::vector<std::string>> stringValues;
 };
 
 // A value that left its finite type during a check: an arithmetic result that saturated, a

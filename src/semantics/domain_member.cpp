@@ -123,6 +123,13 @@ std::optional<Value> ValueDomain::finiteMember(const sema::Type* type, const Val
     }
     case TypeKind::String: {
       if (v.kind != ValueKind::Seq) return std::nullopt;
+      if (bounds_.stringValues) {
+        if (!std::binary_search(bounds_.stringValues->begin(), bounds_.stringValues->end(), v.stringText()))
+          return std::nullopt;
+        Value s = v;
+        s.i = 1;
+        return s;
+      }
       if (v.isString() && std::binary_search(bounds_.stringLiterals.begin(), bounds_.stringLiterals.end(), v.stringText()))
         return v;
       if (v.elems.size() > bounds_.seqMaxLength) return std::nullopt;

@@ -962,6 +962,48 @@ std::unique_ptr<Instantiation> instantiate(const sema::Model& model, const Insta
         auto v = cspValue(mangle(qn->second));
         if (v && v->isSet() && !v->items.empty()) bounds.givenSizes[g] = v->items.size();
       }
+  // `core_string` (RoboTool's instantiations.csp: `nametype core_string = LSeq(Char, 2)`, or a
+  // finite `LSeq({'a'}, 1)`): a set of strings (a string is a sequence of characters in CSP;
+  // `<>` is the empty string) is the carrier of `string`, exactly.
+  {
+    std::optional<csp::Value> v;
+    std::string from;
+    for (auto& item : sets)
+      if (item.name == "core_string") {
+        v = item.value;
+        from = "--set";
+      }
+    std::erase_if(sets, [](const SetItem& item) { return item.name == "core_string"; });
+    if (!v && impl.scriptNames.count("core_string")) {
+      v = impl.csp->value("core_string");  // its problems are the warning below, not errors
+      from = cspOrigin("core_string");
+      // RoboTool's default, LSeq(Char, 2), names every character: too many to enumerate. The
+      // default carrier stands in for it, with a warning (it is not an error: FDR reads it).
+      if (!v)
+        diags.warning("INST12", {}, "core_string (" + from +
+                                        ") does not evaluate; strings take the default carrier (sequences of at most "
+                                        "seqMaxLength of 'a' and 'b', and the model's literals); give the strings with "
+                                        "--set 'core_string={\"a\", \"b\"}'");
+    }
+    if (v) {
+      std::vector<std::string> texts;
+      bool ok = v->isSet();
+      for (const csp::Value& x : ok ? v->items : std::vector<csp::Value>{}) {
+        if (x.kind == csp::Value::Kind::String) texts.push_back(x.text);
+        else if (x.isSeq() && x.items.empty()) texts.emplace_back();
+        else ok = false;
+      }
+      if (!ok) {
+        diags.error("INST2", {}, "core_string must be a set of strings (sequences of characters), but it is " +
+                                     csp::toString(*v));
+      } else {
+        std::sort(texts.begin(), texts.end());
+        texts.erase(std::unique(texts.begin(), texts.end()), texts.end());
+        bounds.stringValues = std::move(texts);
+        impl.description.push_back("core_string = " + csp::toString(*v) + " from " + from);
+      }
+    }
+  }
   inst->domain_ = std::make_unique<ValueDomain>(request.domain, bounds, model);
 
   for (const BoundSlot& s : kBoundSlots)
