@@ -46,6 +46,13 @@ csp::Value fieldValue(const std::string& text) {
   }
   // A string (`"ab"`, as toEventString writes one) is a CSPM string, so that `e!"ab"` meets it.
   if (text.size() >= 2 && text.front() == '"' && text.back() == '"') return csp::Value::string(text.substr(1, text.size() - 2));
+  // Inside a tuple, set or sequence a dotted item is a constructor with its fields
+  // (`(q_Cmd_go.1, 2)`: an enumeration literal with parameters), as CSP reads it.
+  if (auto parts = semantics::splitOutsideBrackets(text, '.'); parts.size() > 1 && !std::isdigit(static_cast<unsigned char>(text[0])) && text[0] != '-') {
+    std::vector<csp::Value> fields;
+    for (auto part : parts) fields.push_back(fieldValue(std::string(part)));
+    return csp::Value::dot(std::move(fields));
+  }
   if (text == "true") return csp::Value::boolean(true);
   if (text == "false") return csp::Value::boolean(false);
   bool numeric = !text.empty();

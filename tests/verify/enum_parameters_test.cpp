@@ -2,7 +2,7 @@
 // semantics and in csp blocks. Verdicts derived by hand:
 //   core_nat is {0..2} (no literal beyond it), so Cmd has 1 + 3 + 3·2 = 10 values: q_Cmd_stop,
 //   q_Cmd_go.v (v ≤ 2) and q_Cmd_turn.v.b; RoboTool's datatype names them so.
-//   S sends go(1) on d, then forever accepts any c but stop (decisions.md 10: the condition
+//   S sends go(1) on d and (go(1), 2) on p, then forever accepts any c but stop (decisions.md 10: the condition
 //   reads the input, so it restricts the value received) and answers out.2.
 #include <gtest/gtest.h>
 
@@ -19,13 +19,13 @@ using namespace rc::verify;
 
 const char* kModel = R"(package q
 enumeration Cmd { stop go(nat) turn(nat, boolean) }
-interface I { event c : Cmd event d : Cmd event out : nat }
+interface I { event c : Cmd event d : Cmd event p : Cmd * nat event out : nat }
 stm S {
   uses I
   var v : Cmd
   initial i0
   state A { }
-  transition t0 { from i0 to A action v = Cmd::go(1) ; d ! v }
+  transition t0 { from i0 to A action v = Cmd::go(1) ; d ! v ; p ! (| v, 2 |) }
   transition t1 { from A to A trigger c ? v condition v != Cmd::stop action out ! 2 }
 }
 )";
@@ -33,7 +33,7 @@ stm S {
 const char* kAssertions = R"(import q::*
 assertion D: q::S is deadlock-free.
 untimed csp U csp-begin
-Spec = q::S::d.out.q_Cmd_go.1 -> Loop
+Spec = q::S::d.out.q_Cmd_go.1 -> q::S::p.out.(q_Cmd_go.1, 2) -> Loop
 Loop = q::S::c.in?x:diff(q_Cmd, {q_Cmd_stop}) -> q::S::out.out.2 -> Loop
 assert Spec [FD= q::S::O__(0)
 assert q::S::O__(0) [T= Spec
@@ -41,7 +41,11 @@ assert q::S::O__(0) [T= Spec
 Count = if card(q_Cmd) == 10 and member(q_Cmd_turn.2.false, q_Cmd) then SKIP else STOP
 assert Count [T= SKIP
 assert not q::S::O__(0) :[has trace]: <q::S::d.out.q_Cmd_go.1, q::S::c.in.q_Cmd_stop>
-assert q::S::O__(0) :[has trace]: <q::S::d.out.q_Cmd_go.1, q::S::c.in.q_Cmd_turn.2.false, q::S::out.out.2>
+assert q::S::O__(0) :[has trace]: <q::S::d.out.q_Cmd_go.1, q::S::p.out.(q_Cmd_go.1, 2), q::S::c.in.q_Cmd_turn.2.false, q::S::out.out.2>
+-- inside a tuple the literal is still the constructor with its field
+channel ok
+Taken = q::S::d.out.q_Cmd_go.1 -> q::S::p.out?(x, m) -> (if x == q_Cmd_go.1 and m == 2 then ok -> STOP else STOP)
+assert (q::S::O__(0) [| {| q::S::d, q::S::p |} |] Taken) \ {| q::S::c, q::S::out |} :[has trace]: <q::S::d.out.q_Cmd_go.1, q::S::p.out.(q_Cmd_go.1, 2), ok>
 -- sending go(2) instead would be another event
 assert not q::S::O__(0) :[has trace]: <q::S::d.out.q_Cmd_go.2>
 csp-end
@@ -53,7 +57,7 @@ TEST(EnumParameters, LiteralsCarryTheirValuesThroughTheSemanticsAndCspNames) {
   VerifySettings settings;
   std::map<std::string, AssertionResult> r;
   for (const auto& e : collectAssertions(project->model, {})) r.emplace(e.name, verifyAssertion(*project, e, settings));
-  ASSERT_EQ(r.size(), 7u);
+  ASSERT_EQ(r.size(), 8u);
   for (const auto& [name, result] : r) EXPECT_EQ(result.verdict, AssertionVerdict::Holds) << name << ": " << result.message;
 }
 
