@@ -610,8 +610,11 @@ class Parser {
     if (acceptOp("{|")) {
       auto e = make(Expr::Kind::EventSet, start);
       int saved = std::exchange(noGreater_, 0);
-      do e->kids.push_back(expr());
-      while (acceptOp(","));
+      // `{||}` (RoboTool writes it for a machine without variables) is the empty set.
+      if (!peek().isOp("|}")) {
+        do e->kids.push_back(expr());
+        while (acceptOp(","));
+      }
       expectOp("|}", "to close the enumerated set '{| ... |}'");
       noGreater_ = saved;
       e->range = SourceRange::cover(start, prevRange());

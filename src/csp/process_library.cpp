@@ -100,11 +100,17 @@ ProcessLibrary::ProcessLibrary(Evaluator& evaluator, DiagnosticEngine& diags, Mo
   if (resolver_) {
     if (std::string parts = resolver_->partDefinitions(); !parts.empty()) {
       // Parsed from a copy the library owns (the raw process texts point into it).
+      // Their own engine: a name of the model that the text cannot spell must not make every
+      // csp block fail to parse; the parts are then simply not defined (an error where used).
       partsText_ = std::move(parts);
-      parts_ = std::make_unique<Script>(parseScript(kToolkitFile, partsText_, 0, diags_));
+      DiagnosticEngine partDiags;
+      parts_ = std::make_unique<Script>(parseScript(kToolkitFile, partsText_, 0, partDiags));
       for (Decl& d : parts_->decls) detach(d);
-      eval_.load(*parts_);
-      for (const Decl& d : parts_->decls) loadDecl(d, false, true, seen, ok);
+      const bool partsOk = !partDiags.hasErrors();
+      if (partsOk) {
+        eval_.load(*parts_);
+        for (const Decl& d : parts_->decls) loadDecl(d, false, true, seen, ok);
+      }
     }
   }
   usesTime_ = false;  // the toolkit alone does not make a script timed

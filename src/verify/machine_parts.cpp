@@ -100,8 +100,32 @@ std::string partDefinitions(const std::vector<MachineParts>& machines, bool time
     }
     if (body.empty()) body = e + "terminate -> SKIP";
     out += fmt::format("{}varMemory({}) = {}\n", e, params, body);
+    // The sets RoboTool synchronises and hides them on: the local variables' channels, and the
+    // shared variables' external writes.
+    std::string local, shared;
+    for (const auto& v : p.variables) {
+      const std::string& x = v.decl->name.text;
+      if (!v.shared) local += fmt::format("{}{}get_{}, {}set_{}", local.empty() ? "" : ", ", e, x, e, x);
+      else shared += fmt::format("{}{}set_EXT_{}", shared.empty() ? "" : ", ", e, x);
+    }
+    out += fmt::format("{}getsetLocalChannels = {{| {} |}}\n", e, local);
+    out += fmt::format("{}shared_variable_events = {{| {} |}}\n", e, shared);
     // A state's clock restarts when the state is entered, counts tocks (saturating at the
     // clock type's bound), and is read by get_CLID_S.
+    if (timed) {
+      // Every state clock from 0, joined on terminate, and the events they share with the body.
+      std::string clocks, sync;
+      for (const auto& c : p.clocks) {
+        if (!c.state) continue;
+        const std::string scope = c.scope.empty() ? e : e + c.scope + "::";
+        const std::string one = fmt::format("{}Clock_CLID_{}(id__, 0)", scope, c.name);
+        clocks = clocks.empty() ? one : one + fmt::format(" [| {{ {}terminate }} |] ({})", e, clocks);
+        sync += fmt::format("{}{}get_CLID_{}, {}{}::entered", sync.empty() ? "" : ", ", scope, c.name, scope, c.name);
+      }
+      if (clocks.empty()) clocks = e + "terminate -> SKIP";
+      out += fmt::format("{}StateClocks(id__) = {}\n", e, clocks);
+      out += fmt::format("{}stateClockSync = {{| {} |}}\n", e, sync);
+    }
     if (timed)
       for (const auto& c : p.clocks) {
         if (!c.state) continue;

@@ -1,4 +1,5 @@
 #include "csp/helpers.h"
+#include "csp/process_fixture.h"
 
 namespace rc::csp::test {
 namespace {
@@ -186,6 +187,19 @@ TEST(CspEvaluator, ColonGeneratorsAreGenerators) {
   ASSERT_TRUE(l.diags.all().empty()) << l.firstMessage();
   EXPECT_EQ(l.value("A"), "{(1, 2), (2, 3)}");
   EXPECT_EQ(l.value("B"), "<4>");
+}
+
+}  // namespace
+}  // namespace rc::csp::test
+
+namespace rc::csp::test {
+namespace {
+
+// `{||}` and `{| |}`: RoboTool's generated CSP writes them for empty channel sets.
+TEST(CspEvaluator, EmptyEnumeratedSetIsEmpty) {
+  ProcessFixture f("channel a\nA = {||}\nB = {| |}\nP = (a -> STOP) \\ A\n");
+  EXPECT_FALSE(f.diags.hasErrors()) << f.messages();
+  EXPECT_EQ(f.traces("P", 1), "<> | a");
 }
 
 }  // namespace

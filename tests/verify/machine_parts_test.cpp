@@ -51,6 +51,11 @@ Count = if card({| p::S::set_x |}) == 3 and member(p::S::set_x.2, Events) then S
 assert Count [T= SKIP
 -- 8: RoboTool's processes with the memory traffic visible are not produced: error.
 assert p::S::Behaviour(0) :[deadlock free]
+-- 9: the memory hidden on getsetLocalChannels, as Stateful hides it, leaves only terminate.
+assert p::S::terminate -> SKIP [T= p::S::varMemory(0) \ p::S::getsetLocalChannels
+-- 10: no shared variable: no external writes.
+Empty = if empty(p::S::shared_variable_events) and card(p::S::getsetLocalChannels) == 6 then SKIP else STOP
+assert Empty [T= SKIP
 csp-end
 timed csp T csp-begin
 Timed(OneStep) {
@@ -58,6 +63,10 @@ Timed(OneStep) {
 assert p::S::Clock_CLID_A(0, 0) :[has trace]: <p::S::get_CLID_A.0, tock, tock, p::S::get_CLID_A.2, p::S::A::entered, p::S::get_CLID_A.0>
 -- T#2: after one tock it cannot read 0.
 assert not p::S::Clock_CLID_A(0, 0) :[has trace]: <tock, p::S::get_CLID_A.0>
+-- T#3: StateClocks is A's clock (the only state); stateClockSync holds its reads and A::entered.
+assert p::S::StateClocks(0) :[has trace]: <tock, p::S::get_CLID_A.1>
+Sync = if member(p::S::A::entered, p::S::stateClockSync) and member(p::S::get_CLID_A.3, p::S::stateClockSync) then SKIP else STOP
+assert Sync [T= SKIP
 }
 csp-end
 )";
@@ -74,8 +83,8 @@ std::map<std::string, AssertionResult> verifyAll() {
 
 TEST(MachineParts, MemoryAndClockProcessesMeanWhatTheyMeanUnderFdr) {
   auto r = verifyAll();
-  ASSERT_EQ(r.size(), 10u);
-  for (const char* name : {"U#1", "U#2", "U#3", "U#4", "U#5", "U#6", "U#7", "T#1", "T#2"})
+  ASSERT_EQ(r.size(), 14u);
+  for (const char* name : {"U#1", "U#2", "U#3", "U#4", "U#5", "U#6", "U#7", "U#9", "U#10", "T#1", "T#2", "T#3", "T#4"})
     EXPECT_EQ(r.at(name).verdict, AssertionVerdict::Holds) << name << ": " << r.at(name).message;
   EXPECT_EQ(r.at("U#8").verdict, AssertionVerdict::Error);
   EXPECT_NE(r.at("U#8").message.find("memory or clock events visible"), std::string::npos) << r.at("U#8").message;
