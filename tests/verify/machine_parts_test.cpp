@@ -31,6 +31,8 @@ stm S {
   transition t0 { from i0 to A }
   transition t1 { from A to A trigger e?x }
 }
+interface J { var y : nat }
+stm T { requires J initial i0 state B { } transition t0 { from i0 to B } }
 )";
 
 const char* kAssertions = R"(import p::*
@@ -56,6 +58,11 @@ assert p::S::terminate -> SKIP [T= p::S::varMemory(0) \ p::S::getsetLocalChannel
 -- 10: no shared variable: no external writes.
 Empty = if empty(p::S::shared_variable_events) and card(p::S::getsetLocalChannels) == 6 then SKIP else STOP
 assert Empty [T= SKIP
+-- 11, 12: T's y is shared (required): its cell also takes the other machines' writes, set_EXT_y,
+-- which are T's shared_variable_events and not among its local channels.
+assert p::T::varMemory(0) :[has trace]: <p::T::set_EXT_y.2, p::T::get_y.2, p::T::set_y.1, p::T::get_y.1>
+Shared = if member(p::T::set_EXT_y.1, p::T::shared_variable_events) and empty(p::T::getsetLocalChannels) then SKIP else STOP
+assert Shared [T= SKIP
 csp-end
 timed csp T csp-begin
 Timed(OneStep) {
@@ -83,8 +90,8 @@ std::map<std::string, AssertionResult> verifyAll() {
 
 TEST(MachineParts, MemoryAndClockProcessesMeanWhatTheyMeanUnderFdr) {
   auto r = verifyAll();
-  ASSERT_EQ(r.size(), 14u);
-  for (const char* name : {"U#1", "U#2", "U#3", "U#4", "U#5", "U#6", "U#7", "U#9", "U#10", "T#1", "T#2", "T#3", "T#4"})
+  ASSERT_EQ(r.size(), 16u);
+  for (const char* name : {"U#1", "U#2", "U#3", "U#4", "U#5", "U#6", "U#7", "U#9", "U#10", "U#11", "U#12", "T#1", "T#2", "T#3", "T#4"})
     EXPECT_EQ(r.at(name).verdict, AssertionVerdict::Holds) << name << ": " << r.at(name).message;
   EXPECT_EQ(r.at("U#8").verdict, AssertionVerdict::Error);
   EXPECT_NE(r.at("U#8").message.find("memory or clock events visible"), std::string::npos) << r.at("U#8").message;
