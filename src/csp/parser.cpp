@@ -148,7 +148,7 @@ class Parser {
   }
 
   static bool canEndExpression(const Token& t) {
-    if (t.kind == Tok::Ident || t.kind == Tok::Number || t.kind == Tok::String) return true;
+    if (t.kind == Tok::Ident || t.kind == Tok::Number || t.kind == Tok::String || t.kind == Tok::Char) return true;
     if (t.isKw("true") || t.isKw("false")) return true;
     return closesBracket(t) || t.isOp(">");
   }
@@ -436,7 +436,7 @@ class Parser {
   // <x | x <- s, x > 3>); before ',', '^', ')' or the end it closes the sequence.
   bool operandFollows() const {
     const Token& t = peek(1);
-    return t.kind == Tok::Number || t.kind == Tok::Ident || t.kind == Tok::String || t.isOp("(") || t.isOp("{") ||
+    return t.kind == Tok::Number || t.kind == Tok::Ident || t.kind == Tok::String || t.kind == Tok::Char || t.isOp("(") || t.isOp("{") ||
            t.isOp("#") || t.isKw("true") || t.isKw("false");
   }
 
@@ -519,7 +519,8 @@ class Parser {
       e->kids.push_back(std::move(first));
       do {
         auto stmt = expr();
-        if (acceptOp("<-")) {
+        // `x <- S`, or the older `x : S` that RoboTool's core_timed_defs.csp writes.
+        if (acceptOp("<-") || acceptOp(":")) {
           auto g = make(Expr::Kind::Generator, stmt->range);
           g->kids.push_back(std::move(stmt));
           g->kids.push_back(expr());
@@ -555,6 +556,11 @@ class Parser {
       case Tok::String: {
         auto e = make(Expr::Kind::String, start);
         e->name = next().text;
+        return e;
+      }
+      case Tok::Char: {
+        auto e = make(Expr::Kind::Char, start);
+        e->num = static_cast<unsigned char>(next().text[0]);
         return e;
       }
       case Tok::Ident: {
@@ -604,8 +610,11 @@ class Parser {
     if (acceptOp("{|")) {
       auto e = make(Expr::Kind::EventSet, start);
       int saved = std::exchange(noGreater_, 0);
-      do e->kids.push_back(expr());
-      while (acceptOp(","));
+      // `{||}` (RoboTool writes it for a machine without variables) is the empty set.
+      if (!peek().isOp("|}")) {
+        do e->kids.push_back(expr());
+        while (acceptOp(","));
+      }
       expectOp("|}", "to close the enumerated set '{| ... |}'");
       noGreater_ = saved;
       e->range = SourceRange::cover(start, prevRange());

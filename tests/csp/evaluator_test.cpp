@@ -1,4 +1,5 @@
 #include "csp/helpers.h"
+#include "csp/process_fixture.h"
 
 namespace rc::csp::test {
 namespace {
@@ -171,6 +172,34 @@ TEST(CspEvaluator, ProcessesAreKeptUnparsed) {
   EXPECT_EQ(l.script.decls[1].kind, Decl::Kind::UnparsedProcess);
   EXPECT_EQ(l.script.decls[1].rawText, "P \\ {a}");
   EXPECT_EQ(l.value("k"), "1");
+}
+
+}  // namespace
+}  // namespace rc::csp::test
+
+namespace rc::csp::test {
+namespace {
+
+// `{e | x : S}`: the generator form RoboTool's core_timed_defs.csp writes (`order = {(x,ref.x) |
+// x:union(Sigma,{tock,tick})}`), the same as `x <- S`.
+TEST(CspEvaluator, ColonGeneratorsAreGenerators) {
+  Loaded l("A = {(x, x + 1) | x : {1, 2}}\nB = <x * 2 | x : <1, 2>, x > 1>\n");
+  ASSERT_TRUE(l.diags.all().empty()) << l.firstMessage();
+  EXPECT_EQ(l.value("A"), "{(1, 2), (2, 3)}");
+  EXPECT_EQ(l.value("B"), "<4>");
+}
+
+}  // namespace
+}  // namespace rc::csp::test
+
+namespace rc::csp::test {
+namespace {
+
+// `{||}` and `{| |}`: RoboTool's generated CSP writes them for empty channel sets.
+TEST(CspEvaluator, EmptyEnumeratedSetIsEmpty) {
+  ProcessFixture f("channel a\nA = {||}\nB = {| |}\nP = (a -> STOP) \\ A\n");
+  EXPECT_FALSE(f.diags.hasErrors()) << f.messages();
+  EXPECT_EQ(f.traces("P", 1), "<> | a");
 }
 
 }  // namespace
