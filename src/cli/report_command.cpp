@@ -92,6 +92,7 @@ ReportProject reportOne(const std::string& path, const ReportOptions& opt,
   project->diags.sort(project->sources);
   for (const auto& d : project->diags.all()) r.diagnostics.push_back(renderText(project->sources, d, false));
   r.errors = project->diags.errorCount() + project->ioErrors.size();
+  r.ioErrors = project->ioErrors.size();
   r.warnings = project->diags.warningCount();
   if (r.errors > 0) return r;
   r.diagrams = drawAll(project->model);
@@ -129,7 +130,7 @@ int runReport(const ReportOptions& opt) {
   }
 
   std::vector<ReportProject> projects;
-  bool modelErrors = false;
+  bool modelErrors = false, ioErrors = false;
   for (std::size_t i = 0; i < opt.paths.size(); ++i) {
     const std::string& p = opt.paths[i];
     fmt::print(stderr, "report: {}\n", p);
@@ -139,6 +140,7 @@ int runReport(const ReportOptions& opt) {
                                 .lexically_normal();
     projects.push_back(reportOne(p, opt, *sets, folder.string()));
     modelErrors = modelErrors || projects.back().errors > 0;
+    ioErrors = ioErrors || projects.back().ioErrors > 0;
   }
   const fs::path file = fs::path(opt.output) / "index.html";
   std::ofstream out(file, std::ios::binary);
@@ -146,6 +148,9 @@ int runReport(const ReportOptions& opt) {
   out.close();
   if (!out) return fail(fmt::format("cannot write '{}'", file.string()), kExitUsage);
   fmt::print("{}\n", file.string());
+  // As check and verify: a file or folder that cannot be read is an input error (2), after the
+  // page, which names it, is written.
+  if (ioErrors) return kExitUsage;
   return modelErrors ? kExitModelErrors : kExitOk;
 }
 

@@ -33,6 +33,7 @@ struct ReportProject {
   std::string label;                     // the paths it was read from
   std::vector<std::string> diagnostics;  // rendered as `check` prints them (no colour)
   std::size_t errors = 0, warnings = 0;
+  std::size_t ioErrors = 0;              // files or folders that could not be read (also in errors)
   std::vector<ReportDiagram> diagrams;
   bool verified = false;                 // false when the model has errors
   std::vector<verify::AssertionResult> results;

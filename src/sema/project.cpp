@@ -40,7 +40,7 @@ std::string accessError(const fs::path& p, const std::error_code& ec) {
 
 // Every problem is reported, never skipped: an unreadable folder or entry (and the walk goes on
 // with the other folders, so each is named), a symbolic link loop, a link named like a project
-// file whose target is missing. An unreadable hidden or csp-gen folder is fine: it is not part
+// file whose target is missing or is not a regular file. An unreadable hidden or csp-gen folder is fine: it is not part
 // of the project. Links to folders are not followed (as before: they could loop).
 void collectFolder(const fs::path& root, std::vector<std::string>& out,
                    std::vector<std::string>& ioErrors) {
@@ -68,6 +68,8 @@ void collectFolder(const fs::path& root, std::vector<std::string>& out,
         if (!link && !skipFolder(path)) todo.push_back(path);
       } else if (fs::is_regular_file(st) && isProjectFile(path)) {
         found.push_back(path.string());
+      } else if (isProjectFile(path)) {  // named like a model but a device, pipe or socket
+        ioErrors.push_back(path.string() + ": is not a regular file (a device, pipe or socket); give a model file");
       }
       it.increment(ec);
       if (ec) {

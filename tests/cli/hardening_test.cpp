@@ -183,6 +183,16 @@ struct UnreadableProject {
   ~UnreadableProject() { ::chmod((p.dir / "zzz/private").c_str(), 0755); }
 };
 
+// A model file in a folder that is a link to a device is named as such, never skipped (the
+// folder's other models are still checked): exit 2, as for an unreadable file.
+TEST(Hardening, ADeviceNamedLikeAModelInAFolderIsAnIoError) {
+  rc::testing::TempProject p(rc::testing::Files{{"m.rct", "stm S {\n  initial i0\n  state A { }\n  transition t0 { from i0 to A }\n}\n"}});
+  std::filesystem::create_symlink("/dev/zero", p.dir / "zero.rct");
+  auto r = runRobochart("check " + p.path());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("zero.rct: is not a regular file"), std::string::npos) << r.output;
+}
+
 TEST(Hardening, UnreadableFolderIsAnIoError) {
   UnreadableProject u;
   // As root, chmod 000 does not stop reading: run the command as the user `nobody` then.

@@ -83,6 +83,18 @@ TEST(ReportCommand, ModelErrorsAreShownAndExitOne) {
   EXPECT_NE(html.find("Not verified: the model has errors."), std::string::npos);
 }
 
+// A file that cannot be read (here a link to a device) is an input error, as in check and
+// verify: exit 2, after the page that names it is written.
+TEST(ReportCommand, AnUnreadableFileIsAnInputErrorNamedOnThePage) {
+  TempProject p(Files{{"m.rct", "stm S {\n  initial i0\n  state A { }\n  transition t0 { from i0 to A }\n}\n"}});
+  fs::create_symlink("/dev/zero", p.dir / "zero.rct");
+  const fs::path out = p.dir / "report";
+  auto r = runRobochart("report " + p.path() + " -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  const std::string html = readFile(out / "index.html");
+  EXPECT_NE(html.find("zero.rct"), std::string::npos);
+}
+
 TEST(ReportCommand, UsageErrors) {
   EXPECT_EQ(runRobochart("report /no/such/folder -o /tmp/x").status, 2);
   EXPECT_NE(runRobochart("report").status, 0);
