@@ -78,10 +78,15 @@ TEST(ConformStream, ABadFirstLineOfAFiftyMegabyteTraceIsRejectedAtOnce) {
   TempProject p(Files{{"m.rct", kIdle}}, "rc-conform-stream");
   writeLines(p.dir / "big.trace", "p::Count::bogus\n", "tock\n", 10'000'000);  // 50 MB
   ASSERT_GE(std::filesystem::file_size(p.dir / "big.trace"), 50'000'000u);
+  writeLines(p.dir / "small.trace", "p::Count::bogus\n", "tock\n", 0);
   const Measured m = conformMeasured(p, "big.trace");
+  const Measured baseline = conformMeasured(p, "small.trace");
   EXPECT_EQ(m.status, 1);
-  // The whole file held as lines would be far beyond this (about 1 GB before streaming).
-  EXPECT_LT(m.peakKiB, 64 * 1024) << "peak resident memory " << m.peakKiB << " KiB";
+  EXPECT_EQ(baseline.status, 1);
+  // Compared with the same bad line alone (so that a sanitizer build's own memory cancels out):
+  // the whole file held as lines would be far beyond this (about 1 GB before streaming).
+  EXPECT_LT(m.peakKiB, baseline.peakKiB + 32 * 1024)
+      << "peak resident memory " << m.peakKiB << " KiB, " << baseline.peakKiB << " KiB with the first line alone";
   auto r = runRobochart("conform " + p.path() + "/m.rct --no-warnings --target p::Count --trace " + p.path() +
                         "/big.trace --format json 2>/dev/null");
   auto j = nlohmann::json::parse(r.output, nullptr, false);
@@ -99,7 +104,12 @@ TEST(ConformStream, ALongValidTraceReplaysInBoundedMemory) {
   EXPECT_EQ(shortRun.status, 0);
   EXPECT_EQ(longRun.status, 0);
   // A million events held in memory took about 110 MB (20 MB for the short one); streamed, the
-  // long run needs what the short one needs.
+  // long run needs what the short one needs. Not under AddressSanitizer: its quarantine keeps
+  // freed memory (up to 256 MB), so a longer run's resident memory grows with what it freed.
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "resident memory is not the program's under AddressSanitizer (its quarantine); the Release "
+                  "build checks it";
+#endif
   EXPECT_LT(longRun.peakKiB, shortRun.peakKiB + 16 * 1024)
       << "short " << shortRun.peakKiB << " KiB, long " << longRun.peakKiB << " KiB";
   std::cout << "peak resident memory: 100,000 events " << shortRun.peakKiB << " KiB, 1,000,000 events "
