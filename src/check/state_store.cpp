@@ -77,7 +77,9 @@ std::string_view StateStore::stored(StateId id) const {
 
 bool StateStore::equalsStored(StateId id, std::string_view state) const {
   std::string_view bytes = stored(id);
-  return bytes.size() == state.size() && std::memcmp(bytes.data(), state.data(), state.size()) == 0;
+  // An empty part (a state's empty tail) may have no storage at all: memcmp must not see null.
+  return bytes.size() == state.size() &&
+         (state.empty() || std::memcmp(bytes.data(), state.data(), state.size()) == 0);
 }
 
 // ---------------------------------------------------------------------------------------------

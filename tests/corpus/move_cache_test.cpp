@@ -65,6 +65,17 @@ std::vector<fs::path> modelFolders() {
 
 }  // namespace
 
+// Under AddressSanitizer the interpreter is about ten times slower: fewer states per system and
+// no chased variants there, so that the sanitizer suite stays within CI's time (the Release
+// build compares everything).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t kStatesPerSystem = 150;
+constexpr bool kChasedVariants = false;
+#else
+constexpr std::size_t kStatesPerSystem = 1000;
+constexpr bool kChasedVariants = true;
+#endif
+
 TEST(MoveCache, GivesTheInterpretersTransitionsOnEveryCorpusController) {
   if (!rc::testing::haveCorpus()) GTEST_SKIP() << "corpus not found at " << rc::testing::corpusDir();
   std::size_t systems = 0, cachedSystems = 0;
@@ -80,6 +91,7 @@ TEST(MoveCache, GivesTheInterpretersTransitionsOnEveryCorpusController) {
         auto inst = semantics::instantiate(project->model, request, project->diags);
         if (!inst) continue;
         for (bool chase : {false, true}) {
+          if (chase && !kChasedVariants) continue;
           SCOPED_TRACE(folder.string() + " " + name + (timed ? " timed" : " untimed") + (chase ? " chased" : ""));
           semantics::SystemOptions options;
           options.timed = timed;
@@ -89,14 +101,14 @@ TEST(MoveCache, GivesTheInterpretersTransitionsOnEveryCorpusController) {
           auto plain = semantics::buildSystem(project->model, *decl, *inst, options, project->diags);
           if (!cached || !plain) continue;
           ++systems;
-          EXPECT_EQ(compare(*cached, *plain, 1000), "");
+          EXPECT_EQ(compare(*cached, *plain, kStatesPerSystem), "");
           if (cached->cachesLocalMoves()) ++cachedSystems;
         }
       }
     }
   }
   // The comparison means something only if many systems take the cached path.
-  EXPECT_GT(systems, 100u);
-  EXPECT_GT(cachedSystems, 40u) << "of " << systems;
+  EXPECT_GT(systems, kChasedVariants ? 100u : 50u);
+  EXPECT_GT(cachedSystems, kChasedVariants ? 40u : 20u) << "of " << systems;
   std::cout << cachedSystems << " of " << systems << " systems used the move cache\n";
 }
