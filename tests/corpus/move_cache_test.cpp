@@ -5,54 +5,22 @@
 // would change state counts, counter-examples or verdicts.
 #include <gtest/gtest.h>
 
-#include <deque>
 #include <filesystem>
 #include <set>
 #include <string>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
 #include "corpus/corpus_files.h"
 #include "sema/driver.h"
 #include "semantics/instantiation.h"
+#include "semantics/lockstep.h"
 #include "semantics/system.h"
 
 namespace fs = std::filesystem;
 using namespace rc;
 
 namespace {
-
-using Successors = std::vector<std::pair<check::Label, std::string>>;
-
-Successors successorsOf(check::TransitionSystem& ts, std::string_view state) {
-  Successors out;
-  ts.forEachSuccessor(state, [&](check::Label l, std::string_view s) { out.emplace_back(l, std::string(s)); });
-  return out;
-}
-
-// Searches both systems from their initial states, up to `limit` states; returns a message
-// naming the first difference, or "".
-std::string compare(check::TransitionSystem& cached, check::TransitionSystem& plain, std::size_t limit) {
-  std::string a, b;
-  cached.initialState(a);
-  plain.initialState(b);
-  if (a != b) return "the initial states differ";
-  std::unordered_set<std::string> seen{a};
-  std::deque<std::string> queue{a};
-  while (!queue.empty() && seen.size() < limit) {
-    std::string state = std::move(queue.front());
-    queue.pop_front();
-    Successors x = successorsOf(cached, state);
-    Successors y = successorsOf(plain, state);
-    if (x != y)
-      return "state " + std::to_string(seen.size()) + ": " + std::to_string(x.size()) + " transitions with the cache, " +
-             std::to_string(y.size()) + " without, or different ones";
-    for (auto& [label, next] : x)
-      if (seen.insert(next).second) queue.push_back(std::move(next));
-  }
-  return "";
-}
 
 // Folders of the corpus and the examples that hold models.
 std::vector<fs::path> modelFolders() {
@@ -101,7 +69,7 @@ TEST(MoveCache, GivesTheInterpretersTransitionsOnEveryCorpusController) {
           auto plain = semantics::buildSystem(project->model, *decl, *inst, options, project->diags);
           if (!cached || !plain) continue;
           ++systems;
-          EXPECT_EQ(compare(*cached, *plain, kStatesPerSystem), "");
+          EXPECT_EQ(semantics::testing::compareInLockstep(*cached, *plain, kStatesPerSystem), "");
           if (cached->cachesLocalMoves()) ++cachedSystems;
         }
       }

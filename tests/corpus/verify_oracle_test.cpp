@@ -162,15 +162,22 @@ TEST(VerifyOracle, EveryCorpusAssertionHoldsOrIsAKnownDisagreement) {
 // The reductions keep verdicts (issue 17): every corpus folder and example, verified with and
 // without them, gives the same verdict for every assertion and semantics, and the same visible
 // trace for every counter-example (the reduced search skips internal steps only).
-TEST(VerifyOracle, ReductionsKeepEveryVerdictAndCounterExample) {
-  const fs::path root = rc::testing::corpusDir() / "robochart-tests";
-  if (!fs::is_directory(root)) GTEST_SKIP() << "corpus not found at " << root;
+// The folders verified two ways by the comparisons below: robochart-tests' folders (without
+// the skipped ones) and the examples, sorted.
+std::vector<fs::path> comparedFolders(const fs::path& root) {
   std::vector<fs::path> folders;
   for (const auto& entry : fs::directory_iterator(root))
     if (entry.is_directory() && !kSkippedFolders.count(entry.path().filename().string())) folders.push_back(entry.path());
   for (const auto& entry : fs::directory_iterator(fs::path(RC_SOURCE_DIR) / "examples"))
     if (entry.is_directory()) folders.push_back(entry.path());
   std::sort(folders.begin(), folders.end());
+  return folders;
+}
+
+TEST(VerifyOracle, ReductionsKeepEveryVerdictAndCounterExample) {
+  const fs::path root = rc::testing::corpusDir() / "robochart-tests";
+  if (!fs::is_directory(root)) GTEST_SKIP() << "corpus not found at " << root;
+  const std::vector<fs::path> folders = comparedFolders(root);
   // (file, assertion, semantics) → "verdict trace".
   auto outcomes = [](const FolderRun& run) {
     std::map<std::string, std::string> out;
@@ -214,12 +221,7 @@ TEST(VerifyOracle, ReductionsKeepEveryVerdictAndCounterExample) {
 TEST(VerifyOracle, CompactStatesKeepEveryResult) {
   const fs::path root = rc::testing::corpusDir() / "robochart-tests";
   if (!fs::is_directory(root)) GTEST_SKIP() << "corpus not found at " << root;
-  std::vector<fs::path> folders;
-  for (const auto& entry : fs::directory_iterator(root))
-    if (entry.is_directory() && !kSkippedFolders.count(entry.path().filename().string())) folders.push_back(entry.path());
-  for (const auto& entry : fs::directory_iterator(fs::path(RC_SOURCE_DIR) / "examples"))
-    if (entry.is_directory()) folders.push_back(entry.path());
-  std::sort(folders.begin(), folders.end());
+  const std::vector<fs::path> folders = comparedFolders(root);
   // (file, assertion) → its results without the times.
   auto outcomes = [](const FolderRun& run) {
     std::map<std::string, std::string> out;

@@ -4,9 +4,7 @@
 // system's whole state space is searched with and without the cache, in lockstep, and every
 // state must have the same transitions in the same order; the traces checked by hand make
 // sure the models do what they are meant to.
-#include <deque>
-#include <unordered_set>
-
+#include "semantics/lockstep.h"
 #include "semantics/semantics_util.h"
 
 namespace rc::semantics {
@@ -29,25 +27,8 @@ std::string compareWithInterpreter(const std::string& rct, const std::string& el
   auto plain = buildSystem(withCache.project->model, *testing::findElement(withCache.project->model, element), *inst,
                            options, withCache.project->diags);
   if (!plain) return "no plain system";
-  auto successors = [](check::TransitionSystem& ts, std::string_view s) {
-    std::vector<std::pair<check::Label, std::string>> out;
-    ts.forEachSuccessor(s, [&](check::Label l, std::string_view t) { out.emplace_back(l, std::string(t)); });
-    return out;
-  };
-  std::string a, b;
-  withCache.system->initialState(a);
-  plain->initialState(b);
-  if (a != b) return "initial states differ";
-  std::unordered_set<std::string> seen{a};
-  std::deque<std::string> queue{a};
-  while (!queue.empty()) {
-    std::string s = std::move(queue.front());
-    queue.pop_front();
-    auto x = successors(*withCache.system, s);
-    if (x != successors(*plain, s)) return "state " + std::to_string(seen.size()) + " differs";
-    for (auto& [l, t] : x)
-      if (seen.insert(t).second) queue.push_back(std::move(t));
-  }
+  const std::string difference = testing::compareInLockstep(*withCache.system, *plain);
+  if (!difference.empty()) return difference;
   if (cached) *cached = withCache.system->cachesLocalMoves();
   return "";
 }
