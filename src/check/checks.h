@@ -23,6 +23,13 @@ using LabelPredicate = FunctionRef<bool(Label)>;
 CheckResult checkNoReachableState(TransitionSystem& system, StatePredicate bad,
                                   const CheckOptions& options = {});
 
+// The same, on persistent sets first (CheckOptions::persistentSets) when `bad` reads only the
+// components `observed` of a state (splitState's parts; TransitionSystem::persistentObserved):
+// an unreachable predicate is decided on the reduced system; a reachable one is searched again
+// in full for a shortest path.
+CheckResult checkNoReachableStateObserving(TransitionSystem& system, StatePredicate bad,
+                                           std::vector<std::uint32_t> observed, const CheckOptions& options);
+
 // Holds when no reachable transition has a label satisfying `bad`; fails with a shortest path
 // ending in such a transition.
 CheckResult checkNoReachableEvent(TransitionSystem& system, LabelPredicate bad,

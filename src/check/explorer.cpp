@@ -151,11 +151,23 @@ void Explorer::expandChunks(Worker& worker) {
       span.worker = worker.index;
       span.begin = static_cast<std::uint32_t>(worker.pending.size());
       system.expansionOrder(orderBase_ | id);
-      system.forEachSuccessor(store_.state(id), [&](Label label, std::string_view target) {
+      const auto keep = [&](Label label, std::string_view target) {
         worker.pending.push_back({label, static_cast<std::uint32_t>(worker.bytes.size()),
                                   static_cast<std::uint32_t>(target.size()), kNoState, 0});
         worker.bytes.append(target);
-      });
+      };
+      system.forEachSuccessor(store_.state(id), keep);
+      // The cycle proviso of persistent sets for reachability: a persistent set may not lead
+      // to a state seen before; the state's next persistent set is tried instead, and in the
+      // end every transition. Seen before means stored when the batch began (nothing inserts
+      // while a batch expands), so the choice does not depend on the number of threads; and on
+      // every cycle of the reduced graph the state expanded last has its successor on the cycle
+      // stored by then, so it is expanded in full and no cycle leaves a component behind.
+      for (unsigned skip = 1; system.reducedLastExpansion() && reachesStored(worker, span.begin); ++skip) {
+        worker.bytes.resize(worker.pending[span.begin].offset);
+        worker.pending.resize(span.begin);
+        system.forEachSuccessorSkipping(store_.state(id), skip, keep);
+      }
       span.end = static_cast<std::uint32_t>(worker.pending.size());
       if (worker.errorAt == kNoState && system.runtimeError()) worker.errorAt = id;
     }
@@ -172,6 +184,16 @@ void Explorer::expandChunks(Worker& worker) {
       next.found = store_.findHashed({worker.bytes.data() + next.offset, next.size}, next.hash);
     }
   }
+}
+
+// Whether a successor of the worker's pending[from..] is stored already.
+bool Explorer::reachesStored(const Worker& worker, std::size_t from) const {
+  for (std::size_t k = from; k < worker.pending.size(); ++k) {
+    const Pending& next = worker.pending[k];
+    if (next.label == kTick && !followTick_) continue;
+    if (store_.find({worker.bytes.data() + next.offset, next.size}) != kNoState) return true;
+  }
+  return false;
 }
 
 // Clones the system for the other threads and starts them; false (and one thread from then

@@ -81,6 +81,7 @@ class Explorer {
   std::size_t batchSize(StateId batchStart) const;
   void expandBatch(StateId begin, StateId end);
   void expandChunks(Worker& worker);
+  bool reachesStored(const Worker& worker, std::size_t from) const;
   bool startThreads();
   void stopThreads();
 

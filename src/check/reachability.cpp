@@ -28,6 +28,15 @@ CheckResult checkNoReachableState(TransitionSystem& system, StatePredicate bad,
   return result;
 }
 
+CheckResult checkNoReachableStateObserving(TransitionSystem& system, StatePredicate bad,
+                                           std::vector<std::uint32_t> observed, const CheckOptions& options) {
+  system.persistentObserved(std::move(observed));
+  CheckResult result = searchPersistentFirst(system, options, /*keepDivergences=*/false,
+                                             [&](bool) { return checkNoReachableState(system, bad, options); });
+  system.persistentObserved({});
+  return result;
+}
+
 CheckResult checkNoReachableEvent(TransitionSystem& system, LabelPredicate bad,
                                   const CheckOptions& options) {
   Explorer explorer(system, options);

@@ -101,6 +101,24 @@ class TransitionSystem {
     (void)keepDivergences;
     return false;
   }
+  // For reachability of states that some components decide (docs/check-library.md "Persistent
+  // sets for reachability"): the components (splitState's parts) a state predicate reads. Set
+  // before persistentSets(true, …): the system then reduces only to moves that leave them
+  // unchanged, and says when it did (reducedLastExpansion), so that the search can apply the
+  // cycle proviso (a reduced state with a successor seen before is expanded in full). Empty
+  // (the default): the deadlock mode above.
+  virtual void persistentObserved(std::vector<std::uint32_t> parts) { (void)parts; }
+  // Whether the last forEachSuccessor gave only a persistent set while some component is
+  // observed.
+  virtual bool reducedLastExpansion() const { return false; }
+  // forEachSuccessor with the persistent set after `skip` others that qualify (the state's
+  // other persistent sets, in a fixed order), or with every transition when there is none left:
+  // reducedLastExpansion() says which. A large `skip` gives every transition.
+  virtual void forEachSuccessorSkipping(std::string_view state, unsigned skip,
+                                        FunctionRef<void(Label, std::string_view)> callback) {
+    (void)skip;
+    forEachSuccessor(state, callback);
+  }
 
   // Writes the initial state into `out` (replacing its contents).
   virtual void initialState(std::string& out) = 0;

@@ -134,6 +134,7 @@ int System::callChannel(int instance, const LocalMove& m) {
 }
 
 void System::forEachSuccessor(std::string_view state, check::SuccessorCallback callback) {
+  lastReduced_ = false;
   if (state == kTerminatedState) return;
   if (cacheMoves_ && cachedSuccessors(state, callback)) return;
   decodeConfig(state, layout_, current_);
@@ -553,6 +554,13 @@ std::string System::describeState(std::string_view state) const {
     out += "\n";
   }
   if (!out.empty()) out.pop_back();
+  return out;
+}
+
+std::vector<std::uint32_t> System::instancesWith(const ast::Decl* node) const {
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0; i < s_->instances.size(); ++i)
+    if (s_->defs[s_->instances[i].def]->nodeIndex.count(node) != 0) out.push_back(static_cast<std::uint32_t>(i));
   return out;
 }
 

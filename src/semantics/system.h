@@ -63,6 +63,9 @@ class RoboChartSystem : public check::TransitionSystem {
   // Is the state (a StateDecl / FinalDecl of some machine of this system) entered in `state`?
   // "S is reachable in M" holds iff some reachable state satisfies this.
   virtual bool isEntered(std::string_view state, const ast::Decl* node) const = 0;
+  // The instances (splitState's parts) whose machine has the node: the only ones isEntered
+  // reads (for persistentObserved).
+  virtual std::vector<std::uint32_t> instancesWith(const ast::Decl* node) const = 0;
 
   // With SystemOptions::observedClock: has the clock been reset on the way to `state`, and has
   // since(C) been evaluated before any reset?

@@ -204,6 +204,7 @@ bool System::cachedSuccessors(std::string_view state, check::SuccessorCallback& 
   // alone (system_persistent.cpp): no other transition, synchronisation, propagation or
   // termination of this state is given.
   const int persistent = persistent_ ? persistentInstance() : -1;
+  lastReduced_ = persistent >= 0 && !observed_.empty();
   const int first = persistent < 0 ? 0 : persistent;
   const int last = persistent < 0 ? n : persistent + 1;
   for (int i = first; i < last; ++i) {

@@ -154,6 +154,10 @@ class System final : public RoboChartSystem {
   }
   bool cachesLocalMoves() const override { return cacheMoves_; }
   bool persistentSets(bool on, bool keepDivergences) override;  // system_persistent.cpp
+  void persistentObserved(std::vector<std::uint32_t> parts) override;
+  bool reducedLastExpansion() const override { return lastReduced_; }
+  void forEachSuccessorSkipping(std::string_view state, unsigned skip, check::SuccessorCallback callback) override;
+  std::vector<std::uint32_t> instancesWith(const ast::Decl* node) const override;
   const ast::Decl& element() const override { return element_; }
   const std::string& elementName() const override { return s_->elementName; }
 
@@ -283,6 +287,9 @@ class System final : public RoboChartSystem {
   // Persistent sets (system_persistent.cpp): on while a deadlock search asks for them; only the
   // cached path reduces (the interpreter's path gives every transition, which is always sound).
   bool persistent_ = false;
+  std::vector<bool> observed_;  // per instance: a reachability predicate reads its segment
+  bool lastReduced_ = false;    // the last expansion gave a persistent set, with observed_ set
+  unsigned persistentSkip_ = 0; // forEachSuccessorSkipping: qualifying instances passed over
   enum class Divergence : std::uint8_t { Unknown, Impossible, Possible } divergence_ = Divergence::Unknown;
   bool isPersistent(int instance);
   int persistentInstance();

@@ -51,12 +51,31 @@ bool System::isPersistent(int i) {
 }
 
 // The instance whose moves alone this state expands (the first that qualifies, so the choice is
-// a function of the state), or -1 for all of them.
+// a function of the state), or -1 for all of them. An observed instance never qualifies: its
+// moves may change what the reachability predicate sees.
 int System::persistentInstance() {
   const int n = static_cast<int>(s_->instances.size());
+  unsigned skip = persistentSkip_;
   for (int i = 0; i < n; ++i)
-    if (isPersistent(i)) return i;
+    if ((observed_.empty() || !observed_[i]) && isPersistent(i) && skip-- == 0) return i;
   return -1;
+}
+
+// Reachability (check/transition_system.h): with observed instances, a persistent set made of
+// another instance's moves changes nothing the predicate reads (visibility), and the search's
+// cycle proviso keeps the observed instances from being left behind forever (ignoring), so
+// every reachable state the predicate accepts is still reached.
+void System::persistentObserved(std::vector<std::uint32_t> parts) {
+  observed_.assign(s_->instances.size(), false);
+  for (std::uint32_t p : parts)
+    if (p < observed_.size()) observed_[p] = true;
+  if (parts.empty()) observed_.clear();
+}
+
+void System::forEachSuccessorSkipping(std::string_view state, unsigned skip, check::SuccessorCallback callback) {
+  persistentSkip_ = skip;
+  forEachSuccessor(state, callback);
+  persistentSkip_ = 0;
 }
 
 // Could some instance's moves form a τ-cycle? A reachable τ-cycle of the system returns every

@@ -160,11 +160,22 @@ class ThreadedBuild::View final : public check::TransitionSystem {
     persistent_ = {on, keepDivergences};
     return system_.persistentSets(on, keepDivergences);
   }
+  void persistentObserved(std::vector<std::uint32_t> parts) override {
+    observed_ = parts;
+    system_.persistentObserved(std::move(parts));
+  }
+  bool reducedLastExpansion() const override { return system_.reducedLastExpansion(); }
+  void forEachSuccessorSkipping(std::string_view state, unsigned skip, check::SuccessorCallback callback) override {
+    system_.forEachSuccessorSkipping(state, skip, callback);
+  }
   const semantics::RoboChartSystem& inner() const { return system_; }
 
   std::unique_ptr<check::TransitionSystem> clone() override {
     auto view = takeClone();
-    if (view) view->persistentSets(persistent_.first, persistent_.second);
+    if (view) {
+      view->persistentObserved(observed_);
+      view->persistentSets(persistent_.first, persistent_.second);
+    }
     return view;
   }
 
@@ -192,6 +203,7 @@ class ThreadedBuild::View final : public check::TransitionSystem {
  private:
   static constexpr std::size_t kPrimary = static_cast<std::size_t>(-1);
   std::pair<bool, bool> persistent_{false, false};  // the last persistentSets call
+  std::vector<std::uint32_t> observed_;             // the last persistentObserved call
 
  public:
   static constexpr std::size_t kPrimaryIndex() { return kPrimary; }

@@ -215,8 +215,9 @@ class SemanticsRun {
   void reachable() {
     const ast::Decl* state = plan_.state;
     semantics::RoboChartSystem& sys = *system_;
-    const check::CheckResult r = check::checkNoReachableState(
-        threaded_->system(), [&](std::string_view s) { return sys.isEntered(s, state); }, options_);
+    const check::CheckResult r = check::checkNoReachableStateObserving(
+        threaded_->system(), [&](std::string_view s) { return sys.isEntered(s, state); }, sys.instancesWith(state),
+        options_);
     if (!decided(r)) return;
     const bool found = r.verdict == check::Verdict::Fails;
     const std::string entered = fmt::format("state {} is entered", plan_.stateName);
