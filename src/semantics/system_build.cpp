@@ -99,7 +99,14 @@ class Builder {
 
   // --- machines and operations -------------------------------------------------------------
 
-  int compileDef(const ContainerDecl& d, std::string name, const std::vector<const Decl*>* defined) {
+  // The index of the compiled definition. Its slot is taken before the body is compiled: the
+  // body may compile the operations it calls, and a call back to this definition (recursion,
+  // direct or through them) must name this slot, not whatever is pushed next.
+  int compileDef(const ContainerDecl& d, std::string name, const std::vector<const Decl*>* defined,
+                 const Decl* operation = nullptr) {
+    const int index = static_cast<int>(s_->defs.size());
+    s_->defs.emplace_back();  // filled below; a failed build is discarded whole (run: ok_)
+    if (operation) opDefs_[operation] = index;
     CompileContext ctx{model_, inst_, diags_, [this, defined](const Decl* callee) {
                          return definedOperation(callee, defined);
                        }};
@@ -108,8 +115,8 @@ class Builder {
       ok_ = false;
       return 0;
     }
-    s_->defs.push_back(std::move(def));
-    return static_cast<int>(s_->defs.size()) - 1;
+    s_->defs[index] = std::move(def);
+    return index;
   }
 
   int definedOperation(const Decl* callee, const std::vector<const Decl*>* defined) {
@@ -129,10 +136,7 @@ class Builder {
     // does (docs/decisions.md 11): its calls are visible events, as an undefined operation's.
     if (!op || sema::rules::nodesOf(*static_cast<const ContainerDecl*>(op)).empty()) return kNone;
     if (auto it = opDefs_.find(op); it != opDefs_.end()) return it->second;
-    opDefs_[op] = static_cast<int>(s_->defs.size());  // reserve against recursion
-    int index = compileDef(*static_cast<const ContainerDecl*>(op), roboToolName(model_, *op), defined);
-    opDefs_[op] = index;
-    return index;
+    return compileDef(*static_cast<const ContainerDecl*>(op), roboToolName(model_, *op), defined, op);
   }
 
   // The defs an instance may run: its own and every operation it calls, transitively.
