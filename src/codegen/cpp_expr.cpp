@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "codegen/cpp_function_toolkit.h"
 #include "codegen/cpp_linear.h"
 #include "codegen/cpp_names.h"
 #include "codegen/cpp_types.h"
@@ -524,6 +525,8 @@ std::string toolkitCall(DefScope& s, const FunctionDecl& fn, const Expr& e) {
     return hint ? emitExprAs(s, *e.ops[k + 1], hint) : emitExpr(s, *e.ops[k + 1]);
   };
   auto argType = [&](std::size_t k) { return s.model.typeOf(*e.ops[k + 1]); };
+  // The function_toolkit's predicates, funcomp and squash (cpp_function_toolkit.cpp).
+  if (std::string out; functionToolkitCall(s, fn, e, out)) return out;
   if ((name == "size" || name == "card") && n == 1) {
     const std::string t = cppOf(s, result);
     if (!isNumeric(result)) return unsupported(s, e.range, "this call of " + name);

@@ -470,6 +470,9 @@ void bindTypeVariables(const sema::Type* declared, const sema::Type* actual, std
     else if (numericRank(actual) > numericRank(it->second) && numericRank(it->second) >= 0) it->second = actual;
     return;
   }
+  // A relation matches a relation or a set of pairs (a literal): both are sets of pairs.
+  declared = relationAsSet(declared);
+  actual = relationAsSet(actual);
   if (declared->kind != actual->kind || declared->args.size() != actual->args.size()) return;
   for (std::size_t k = 0; k < declared->args.size(); ++k) bindTypeVariables(declared->args[k], actual->args[k], bindings);
 }
@@ -480,6 +483,8 @@ std::string cppGenericType(const sema::Model& model, const sema::Type* type, boo
   typeVariables(type, vars);
   if (vars.empty()) return cppType(model, type, exact);
   if (type->kind == TypeKind::TypeVar) return identifier(type->name);
+  // A relation is the set of its pairs, here as everywhere (its capacity: that of ?X * ?Y).
+  if (type->kind == TypeKind::Relation) return cppGenericType(model, relationAsSet(type), exact, capacities);
   auto element = [&](std::size_t k) {
     return k < type->args.size() ? cppGenericType(model, type->args[k], exact, capacities) : std::string();
   };

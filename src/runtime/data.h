@@ -133,6 +133,7 @@ template <typename T, std::size_t N>
 class Set {
  public:
   using value_type = T;
+  static constexpr std::size_t capacity = N;
   Set() = default;
   Set(std::initializer_list<T> items) {
     for (const T& x : items) insert(x);
@@ -608,3 +609,5 @@ bool allOf(const C& c, P p) {
 #include "relations.h"
 // The rest of the set and sequence toolkits that generated code computes.
 #include "toolkit_more.h"
+// The function_toolkit's predicates, funcomp and squash, on sets of pairs.
+#include "function_toolkit.h"

@@ -161,10 +161,13 @@ TEST(Generator, RefusesAnEnumerationThatHoldsItselfAtItsName) {
 }
 
 // A function the generator cannot write is reported once, at its first call, by name and type.
+// (Every parameter and result type has a C++ form now, relations with type parameters too, but
+// a vector whose size the checker could not read: a literal beyond 64 bits, which it lets pass
+// as an unknown size.)
 TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   std::string text = kSmall;
   text.replace(text.find("function f(n : nat) : nat { }"), 29,
-               "function f(n : nat) : nat { }\nfunction label(r : ?X <-> ?Y) : nat { }");
+               "function f(n : nat) : nat { }\nfunction label(r : ?X <-> ?Y) : vector(real, 99999999999999999999) { }");
   text.replace(text.find("entry x = f(x) + 1"), 18,
                "entry x = if label({(| x, 1 |)}) == label({(| 1, 1 |)}) then 1 else 0 end ; "
                "x = if label({(| 2, 1 |)}) == label({(| 0, 1 |)}) then 1 else 0 end");
@@ -174,7 +177,7 @@ TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   for (const Diagnostic& d : g->diags.all())
     if (d.code == "GEN1") {
       ++reports;
-      EXPECT_NE(d.message.find("'label' (its parameter r : ?X <-> ?Y, with a type parameter)"), std::string::npos) << d.message;
+      EXPECT_NE(d.message.find("'label' (its result type vector(real, ?)"), std::string::npos) << d.message;
     }
   EXPECT_EQ(reports, 1);
 }
