@@ -58,33 +58,45 @@ void planChannels(ModulePlan& plan) {
   plan.bufferTypes = s.bufferTypes;
 }
 
-// Operations run in one frame object per instance: an operation that can call itself (directly
-// or not) cannot be generated.
-bool checkNoRecursion(ModulePlan& plan) {
-  const Structure& s = plan.structure;
-  const int n = static_cast<int>(s.defs.size());
-  std::vector<std::vector<int>> calls(n);
-  for (int d = 0; d < n; ++d)
-    for (const Instr& in : s.defs[d]->code)
-      if (in.op == OpCode::CallDefined) calls[d].push_back(in.operation);
-  for (int d = 0; d < n; ++d) {
-    std::vector<int> todo = calls[d];
-    std::vector<bool> seen(n, false);
-    while (!todo.empty()) {
-      int x = todo.back();
-      todo.pop_back();
-      if (x == d) {
-        plan.diags.error("GEN1", s.defs[d]->decl->name.range,
-                         "code generation does not support recursive operations ('" + s.defs[d]->decl->name.text +
-                             "' can call itself)");
-        return false;
-      }
-      if (x < 0 || x >= n || seen[x]) continue;
-      seen[x] = true;
-      todo.insert(todo.end(), calls[x].begin(), calls[x].end());
-    }
+// The operation a call statement names, as written (`Pkg::Even(n - 1)` → "Even"); empty when the
+// source is not at hand.
+std::string calledName(const sema::Model& model, SourceRange range) {
+  if (!model.sources || range.file == kNoFile) return {};
+  const std::string_view text = model.sources->text(range.file);
+  std::string name;
+  for (std::size_t k = range.begin; k < text.size() && k < range.end; ++k) {
+    const char c = text[k];
+    if (c == '(') break;
+    if (c == ':') name.clear();  // a qualified name: its last part
+    else if (c != ' ' && c != '\t' && c != '\n' && c != '\r') name += c;
   }
-  return true;
+  return name;
+}
+
+// Each call of a defined operation runs the definition the semantics' structure gives it. For
+// operations that call each other the engine gives some calls another operation's definition
+// (semantics::buildStructure reserves a definition's index before compiling its body, and the
+// operations compiled inside it take that index first): code that followed the structure would
+// run the wrong operation, so such a call is refused until the engine is fixed.
+bool checkCallTargets(ModulePlan& plan) {
+  bool ok = true;
+  for (const auto& def : plan.structure.defs)
+    for (const Instr& in : def->code) {
+      if (in.op != OpCode::CallDefined || in.operation < 0 ||
+          in.operation >= static_cast<int>(plan.structure.defs.size()))
+        continue;
+      const std::string written = calledName(plan.model, in.range);
+      const std::string& runs = plan.structure.defs[in.operation]->decl->name.text;
+      if (written.empty() || written == runs) continue;
+      std::string message = "code generation does not support this call of '";
+      message += written;
+      message += "' yet: the semantics engine runs operation '";
+      message += runs;
+      message += "' here (how the engine compiles recursive operations; docs/generate.md, Not yet)";
+      plan.diags.error("GEN1", in.range, message);
+      ok = false;
+    }
+  return ok;
 }
 
 std::string machinesHeader(ModulePlan& plan) {
@@ -157,7 +169,7 @@ bool generateModule(const sema::Model& model, const ast::Decl& module, const Gen
                   identifier(module.name.text), {}, {}, {}, {}, true, exact, &finiteInst->domain(), {}, {}, {}};
   setDataCapacities(options.seqCapacity, &finiteInst->domain(), exact);
   planChannels(plan);
-  if (!checkNoRecursion(plan)) return false;
+  if (!checkCallTargets(plan)) return false;
 
   // Machines first: writing them decides which channels the platform must serve.
   std::string machines = machinesHeader(plan);

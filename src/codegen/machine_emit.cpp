@@ -30,6 +30,29 @@ std::vector<int> reachableDefs(const Structure& s, int def) {
 
 std::string str(int n) { return std::to_string(n); }
 
+// robochart::kRecursiveFrames (machine.h): the runner's frame bound, so that the call that nests
+// too deep still finds a free frame and the runner reports it.
+constexpr int kRecursiveFrames = 17;
+
+// Can operation `def` call itself, directly or through others (`callers`: per definition, the
+// definitions that call it)? Such an operation has a frame per level of nesting
+// (robochart::kRecursiveFrames of them), the others one.
+bool isRecursive(const std::map<int, std::set<int>>& callers, int def) {
+  std::vector<int> todo{def};
+  std::set<int> seen;
+  while (!todo.empty()) {
+    const int d = todo.back();
+    todo.pop_back();
+    auto it = callers.find(d);
+    if (it == callers.end()) continue;
+    for (int c : it->second) {
+      if (c == def) return true;
+      if (seen.insert(c).second) todo.push_back(c);
+    }
+  }
+  return false;
+}
+
 // Writes one definition's class for one instance.
 class DefEmitter {
  public:
@@ -121,6 +144,11 @@ class DefEmitter {
         body += "      auto a" + str(static_cast<int>(a)) + " = " + emitExprAs(scope_, *in.args[a], op.paramTypes[a]) + ";\n";
       // An argument with no value (a data fault) stops the call before the operation starts.
       if (!in.args.empty()) body += "      if (robochart::hasDataFault()) return nullptr;\n";
+      // A recursive operation: the first of its frames not running below (or as) this one.
+      if (isRecursive(*callers_, in.operation)) {
+        body += "      auto& frame = robochart::freeFrame(" + member + ", *this);\n";
+        member = "frame";
+      }
       for (std::size_t a = 0; a < in.args.size() && a < op.params.size(); ++a)
         body += "      " + member + ".p_" + identifier(op.params[a]->name.text) + " = a" + str(static_cast<int>(a)) + ";\n";
       if (callers_->count(in.operation) && callers_->at(in.operation).size() == 1)
@@ -636,6 +664,18 @@ class DefEmitter {
            "    switch (leaf_) {\n" + cases + "      default: break;\n    }\n    return false;\n  }\n";
   }
 
+  // During thread k calls the operation of instruction pc: the frame call() chose, as its own
+  // class (named through the runner's instance: the operation's class comes later in the file).
+  // A recursive operation has several frames: the one call() returned.
+  std::string directCall(int pc, int k) {
+    const int op = def_.code[pc].operation;
+    const std::string frames = "run.instance().op" + str(op);
+    if (!isRecursive(*callers_, op))
+      return "            if (call(" + str(pc) + ") != nullptr) run.duringCall(*this, " + str(k) + ", " + frames + ");\n";
+    return "            if (robochart::Behaviour* op = call(" + str(pc) + "))\n              run.duringCall(*this, " + str(k) +
+           ", static_cast<std::remove_reference_t<decltype(" + frames + "[0])>&>(*op));\n";
+  }
+
   // The move of the during thread at depth k while `leaf` is the leaf (MachineRunner::duringMove):
   // a communication or an operation call of its action written out, the rules for the rest.
   std::string directDuring(int leaf, int k) {
@@ -650,8 +690,7 @@ class DefEmitter {
           cases += "          case " + str(pc) + ":\n            if (!communicate_" + str(pc) + "()) break;\n            ++" + d +
                    ".pc;\n            robochart::FrameRules::normalizeDuring(*this, " + str(k) + ");\n            return true;\n";
         else if (in.op == OpCode::CallDefined)
-          cases += "          case " + str(pc) + ":\n            if (call(" + str(pc) + ") != nullptr) run.duringCall(*this, " + str(k) +
-                   ", run.instance().op" + str(in.operation) + ");\n            return true;\n";
+          cases += "          case " + str(pc) + ":\n" + directCall(pc, k) + "            return true;\n";
       }
     if (cases.empty()) return "        if (run.duringStep(*this, " + str(k) + ")) return true;\n";
     return "        switch (during_[" + str(k) + "].pc) {\n          case robochart::kNone:\n            break;\n" + cases +
@@ -966,18 +1005,33 @@ void emitInstance(ModulePlan& plan, int instance, std::string& out) {
     calls += e.callDefinition();
   }
   out += "// Machine instance " + plan.structure.instances[instance].name +
-         ": its machine and one frame for each operation it can call (no recursion).\n";
+         ": its machine and one frame for each operation it can call (an operation that can call\n"
+         "// itself: one per level of nesting the semantics allows, and one more).\n";
   out += "struct " + inst + " {\n  explicit " + inst + "(Channels& ch)\n      : ";
-  for (std::size_t i = 0; i < defs.size(); ++i)
-    out += std::string(i ? ", " : "") + (i == 0 ? "machine" : "op" + str(defs[i])) + "(ch, *this)";
+  for (std::size_t i = 0; i < defs.size(); ++i) {
+    out += std::string(i ? ", " : "") + (i == 0 ? "machine" : "op" + str(defs[i]));
+    if (i == 0 || !isRecursive(callers, defs[i])) {
+      out += "(ch, *this)";
+      continue;
+    }
+    // (each element made in place: frames are not copied)
+    out += "{";
+    for (int k = 0; k < kRecursiveFrames; ++k)
+      out += std::string(k ? ", " : "") + defClassName(plan, instance, defs[i]) + "(ch, *this)";
+    out += "}";
+  }
   out += " {}\n";
   for (std::size_t i = 0; i < defs.size(); ++i)
-    out += "  " + defClassName(plan, instance, defs[i]) + " " + (i == 0 ? "machine" : "op" + str(defs[i])) + ";\n";
+    out += "  " + defClassName(plan, instance, defs[i]) + " " + (i == 0 ? "machine" : "op" + str(defs[i])) +
+           (i > 0 && isRecursive(callers, defs[i]) ? "[robochart::kRecursiveFrames]" : "") + ";\n";
   // The runner (robochart/machine.h) calls a frame's hooks through its own final class.
   out += "\n  template <class Use>\n  decltype(auto) withFrame(robochart::Behaviour& f, Use use) {\n";
   for (std::size_t i = 0; i < defs.size(); ++i) {
     const std::string member = i == 0 ? "machine" : "op" + str(defs[i]);
-    out += "    if (&f == &" + member + ") return use(" + member + ");\n";
+    if (i > 0 && isRecursive(callers, defs[i]))
+      out += "    for (auto& g : " + member + ")\n      if (&f == &g) return use(g);\n";
+    else
+      out += "    if (&f == &" + member + ") return use(" + member + ");\n";
   }
   out += "    return use(f);\n  }\n";
   out += "};\n\n" + calls;

@@ -167,6 +167,14 @@ class Behaviour {
   }
   std::int64_t sinceEntry(int depth) const { return info_.usesSinceEntry ? entryClocks_[depth] : 0; }
 
+  // Is `f` this frame or one it was called from (its caller, that one's caller, …)? For a frame
+  // on its runner's stack, that is the stack from here down (`below_` is set when a frame starts).
+  bool runsAtOrBelow(const Behaviour& f) const {
+    for (const Behaviour* b = this; b; b = b->below_)
+      if (b == &f) return true;
+    return false;
+  }
+
  private:
   template <class>
   friend class MachineRunner;
@@ -391,10 +399,25 @@ struct HasDirectStep<F, R, std::void_t<decltype(std::declval<F&>().directStep(st
 // transition scan is written out per state (takeTransition). F = Behaviour (a frame withFrame
 // does not know) reads `info_` and calls through the virtual table. The rules themselves are
 // unchanged: they mirror src/semantics/machine_step.cpp.
+// The frames of one machine's stack: the machine's and up to 16 operations' (the semantics
+// allows operation calls 16 deep). An operation that can call itself has this many frames, so
+// that a call always finds one that is not running (the call nested too deep too: the runner
+// reports it without starting the frame).
+inline constexpr int kRecursiveFrames = 17;
+
+// The frame a call of a recursive operation uses: the first of its frames that is not running at
+// or below the calling frame `caller` (the top of the stack).
+template <class F, std::size_t N>
+F& freeFrame(F (&frames)[N], const Behaviour& caller) {
+  for (F& f : frames)
+    if (!caller.runsAtOrBelow(f)) return f;
+  return frames[N - 1];  // (not reached: N is one more than the operation frames a stack holds)
+}
+
 template <class Instance>
 class MachineRunner final : public SyncPeer {
  public:
-  static constexpr int kMaxFrames = 17;  // the semantics allows operation calls 16 deep
+  static constexpr int kMaxFrames = kRecursiveFrames;  // the semantics allows operation calls 16 deep
 
   MachineRunner(const char* name, Instance& instance, Reporter& reporter)
       : name_(name), instance_(instance), reporter_(reporter) {}
