@@ -224,6 +224,29 @@ TEST(Generator, AGenericFunctionUsedAsAValueIsRefused) {
   EXPECT_NE(m.find("pass a lambda that calls it instead"), std::string::npos) << m;
 }
 
+// The function_toolkit's totality tests need the carrier of the argument's function type; a
+// sequence is no set of pairs in the semantics (squash has no value there).
+TEST(Generator, FunctionToolkitCallsWithoutTheEnginesValueAreRefused) {
+  struct Case {
+    const char* entry;
+    const char* message;
+  };
+  for (const Case& c : {Case{"entry x = if isTotal({(| x, 1 |)}) then 1 else 0 end",
+                             "'isTotal' of a value whose type is not a function type (Set(nat * nat))"},
+                        Case{"entry x = if isSurjection(r) then 1 else 0 end", "'isSurjection' over nat ("},
+                        Case{"entry x = if squash(<1, 2>) == <1> then 1 else 0 end",
+                             "'squash' of a value that is not a relation or a function (Seq(nat))"}}) {
+    std::string text = kSmall;
+    text.replace(text.find("package P\n"), 10, "package P\nimport function_toolkit::*\nimport sequence_toolkit::*\n");
+    text.replace(text.find("var x : nat"), 11, "var x : nat, r : nat <-> nat");
+    text.replace(text.find("entry x = f(x) + 1"), 18, c.entry);
+    auto g = generate(text);
+    EXPECT_FALSE(g->ok) << c.entry;
+    const std::string m = firstGen1(*g);
+    EXPECT_NE(m.find(c.message), std::string::npos) << m;
+  }
+}
+
 TEST(Generator, ExactTypesUseTheCheckersSaturatingArithmetic) {
   codegen::GenerateOptions options;
   options.types = codegen::TypeMode::Exact;
