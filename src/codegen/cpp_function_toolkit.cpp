@@ -29,14 +29,36 @@ struct Call {
 
   std::string refuse(const std::string& why) { return unsupported(s, e.range, "'" + name() + "' " + why); }
 
-  // Argument k as its set of pairs: a relation as it is, a function value's graph. A sequence
-  // (which the type checker lets stand for a function from nat) is not a set of pairs in the
-  // semantics, which has no value there.
+  // Argument k as its set of pairs: a relation as it is, a function value's graph (over the
+  // carrier of its argument type when that is finite here, for one with a lambda underneath). A
+  // sequence (which the type checker lets stand for a function from nat) is not a set of pairs in
+  // the semantics, which has no value there.
   std::string pairs(std::size_t k) {
     const sema::Type* t = argType(k);
     if (!t || (t->kind != TypeKind::Function && !isPairSet(t)))
       return refuse("of a value that is not a relation or a function (" + sema::typeToString(t) + ")");
-    return "robochart::pairsOf(" + emitExpr(s, *e.ops[k + 1]) + ")";
+    const std::string value = emitExpr(s, *e.ops[k + 1]);
+    if (t->kind == TypeKind::Function && t->args.size() == 2)
+      if (std::string list; valuesOf(t->args[0], list)) return "robochart::pairsOf(" + value + ", " + list + ")";
+    return "robochart::pairsOf(" + value + ")";
+  }
+
+  // The carrier of `x` as a braced list, when it is finite here (at most 4096 values) and every
+  // value has a C++ literal; `why` says why not.
+  bool valuesOf(const sema::Type* x, std::string& list, std::string* why = nullptr) {
+    std::string reason;
+    const auto* values = s.values.domain().carrier(x, &reason, 4096);
+    if (why) *why = reason;
+    if (!values) return false;
+    list.assign(1, '{');
+    for (const semantics::Value& v : *values) {
+      const std::string text = valueLiteral(s.model, v, x, s.exact);
+      if (text.empty()) return false;
+      if (list.size() > 1) list += ", ";
+      list += text;
+    }
+    list += '}';
+    return true;
   }
 
   // The type of the second components of argument k's pairs.
@@ -53,17 +75,17 @@ struct Call {
     if (!t || (t->kind != TypeKind::Function && t->kind != TypeKind::Relation) || t->args.size() != 2)
       return refuse("of a value whose type is not a function type (" + sema::typeToString(t) + ")");
     const sema::Type* x = t->args[side];
-    std::string why;
-    const auto* values = s.values.domain().carrier(x, &why, 4096);
-    if (!values) return refuse("over " + sema::typeToString(x) + (why.empty() ? "" : " (" + why + ")"));
-    std::string list = "{";
-    for (const semantics::Value& v : *values) {
-      const std::string text = valueLiteral(s.model, v, x, s.exact);
-      if (text.empty()) return refuse("over " + sema::typeToString(x));
-      if (list.size() > 1) list += ", ";
-      list += text;
+    std::string list, why;
+    if (valuesOf(x, list, &why)) return list;
+    // (appended piece by piece: GCC 12 warns wrongly about `"…" + std::string` here)
+    std::string what = "over ";
+    what += sema::typeToString(x);
+    if (!why.empty()) {
+      what += " (";
+      what += why;
+      what += ')';
     }
-    return list + "}";
+    return refuse(what);
   }
 };
 

@@ -1,9 +1,10 @@
 // The function_toolkit's predicates, the relation_toolkit's `funcomp` and the sequence_toolkit's
 // `squash` in generated code, computed as the semantics computes them (src/semantics/toolkit.cpp)
 // on a set of pairs. The semantics holds every function value as its graph; here a relation is
-// its set of pairs already, and a function value (`Fn`) is turned into one by `pairsOf` — which
-// only a function given by its pairs has: one with a lambda or a model function underneath has
-// no finite graph in the program, and asking for it is a data fault (as comparing it is).
+// its set of pairs already, and a function value (`Fn`) is turned into one by `pairsOf`: its
+// pairs, or for one with a lambda or a model function underneath its pairs over the carrier of
+// its argument type when that is finite (given as a list); otherwise it has no finite graph in
+// the program, and asking for it is a data fault (as comparing it is).
 #pragma once
 
 #include <cstddef>
@@ -32,6 +33,25 @@ Set<std::tuple<A, R>, K> pairsOf(const Fn<A, R, K>& f) {
 // The type of component K of a relation's pairs (the list of a carrier is not deduced from it).
 template <std::size_t K, typename R>
 using PairPart = typename std::tuple_element<K, typename R::value_type>::type;
+template <typename T>
+struct Same {
+  using type = T;
+};
+
+// A function value with the carrier of its argument type at hand (a finite type): one with a
+// lambda or a model function underneath has the pairs (x, f(x)) for every x of the carrier where
+// it is defined, as the semantics forms a lambda's graph; one given by its pairs, those.
+template <typename A, typename R, std::size_t K>
+Set<std::tuple<A, R>, K> pairsOf(const Fn<A, R, K>& f, std::initializer_list<typename Same<A>::type> carrier) {
+  if (f.isGraph()) return pairsOf(f);
+  Set<std::tuple<A, R>, K> out;
+  for (const A& x : carrier) {
+    R r{};
+    if (f.lookup(x, r)) out.insert(std::tuple<A, R>(x, r));
+    if (hasDataFault()) break;  // the body has no value at x: neither has the graph
+  }
+  return out;
+}
 
 // No argument with two images: pairs are sorted by their first component, so two such are
 // neighbours.

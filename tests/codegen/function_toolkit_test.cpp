@@ -12,7 +12,8 @@ namespace {
 // r?x: the nine predicates of x : Col <-> Col. f?g (g : Col -> Col, given by its pairs):
 // isTotal, isBijection, funcomp(g, g), funcomp(g, x), funcomp(x, g). qa?a adds the pair a to
 // y : nat <-> Col, then squash(y). pa?b adds b to z : Col <-> Set(nat), then disjoint(z) and
-// partitions(z, {1, 2, 3}); pz empties z. e: isTotal of a lambda, which has no graph here.
+// partitions(z, {1, 2, 3}); pz empties z. e: predicates of lambdas over Col, their graphs over
+// its carrier; e2: a lambda over nat, which has no carrier in native mode.
 // (Pairs come one by one: the semantics' replay reads no relation of an infinite type from a
 // trace.)
 const char* kModel = R"(package F
@@ -22,7 +23,7 @@ import relation_toolkit::*
 import sequence_toolkit::*
 enumeration Col { red green blue }
 interface I { event r : Col <-> Col event f : Col -> Col event qa : nat * Col event pa : Col * Set(nat) event pz
-	event e event ok : boolean event rs : Col <-> Col event w : Seq(Col) }
+	event e event e2 event ok : boolean event rs : Col <-> Col event w : Seq(Col) }
 robotic platform P { uses I }
 stm S {
 	uses I
@@ -39,14 +40,17 @@ stm S {
 	transition t4 { from A to A trigger pa ? b action z = union(z, {b}) ; ok ! disjoint(z) ;
 		ok ! partitions(z, {1, 2, 3}) }
 	transition t6 { from A to A trigger pz action z = {} }
-	transition t5 { from A to A trigger e action ok ! isTotal(lambda c : Col @ c) }
+	transition t5 { from A to A trigger e action ok ! isTotal(lambda c : Col @ c) ;
+		ok ! isBijection(lambda c : Col | c != Col::red @ c) ; ok ! isInjection(lambda c : Col @ Col::red) ;
+		rs ! funcomp(lambda c : Col @ Col::blue, g) }
+	transition t7 { from A to A trigger e2 action ok ! isInjection(lambda n : nat @ n) }
 }
 controller C { uses I sref t = S connection C on r to t on r connection C on f to t on f connection C on qa to t on qa
-	connection C on pa to t on pa connection C on pz to t on pz connection C on e to t on e connection t on ok to C on ok
+	connection C on pa to t on pa connection C on pz to t on pz connection C on e to t on e connection C on e2 to t on e2 connection t on ok to C on ok
 	connection t on rs to C on rs connection t on w to C on w }
 module M { rref p = P cref c = C connection p on r to c on r ( _async ) connection p on f to c on f ( _async )
 	connection p on qa to c on qa ( _async ) connection p on pa to c on pa ( _async )
-	connection p on pz to c on pz ( _async ) connection p on e to c on e ( _async )
+	connection p on pz to c on pz ( _async ) connection p on e to c on e ( _async ) connection p on e2 to c on e2 ( _async )
 	connection c on ok to p on ok ( _async ) connection c on rs to p on rs ( _async ) connection c on w to p on w ( _async ) }
 )";
 
@@ -148,16 +152,39 @@ TEST(GeneratedFunctionToolkit, ExactValuesAsTheCheckerComputesThem) {
   EXPECT_EQ(replayTrace(p.project->model, *p.module, {}, r.trace), "");
 }
 
-// A lambda has no finite graph in the program (the semantics would use its graph over Col): the
-// run stops with a data fault before the output, and what it recorded is a trace of the model.
-TEST(GeneratedFunctionToolkit, ALambdaHasNoGraphHere) {
-  const BuiltProject& p = builtModel(folder(), "M", {});
-  ASSERT_TRUE(p.error.empty()) << p.error;
-  auto r = p.run("lambda", "e\n", "--cycles 1");
-  EXPECT_EQ(r.status, 3) << r.messages;
-  EXPECT_NE(r.messages.find("no finite graph"), std::string::npos) << r.messages;
-  EXPECT_TRUE(outputs(r.trace).empty());
-  EXPECT_EQ(replayTrace(p.project->model, *p.module, {}, r.trace, semantics::DomainKind::Concrete), "");
+// A lambda's graph is formed over the carrier of its argument type, as the semantics forms it:
+// the identity on Col is total; without red it is no bijection; a constant is not injective;
+// funcomp(blue, g) with g = {(red, blue), (blue, red)} is {(red, blue), (blue, blue)}. Over nat,
+// native code has no carrier (nor has the concrete semantics): the run stops with a data fault
+// before the output. In exact mode nat is {0..3}, where n @ n is injective.
+TEST(GeneratedFunctionToolkit, LambdasHaveTheirGraphsOverFiniteTypes) {
+  for (bool exact : {false, true}) {
+    const BuiltProject& p = builtModel(folder(), "M", {}, exact);
+    ASSERT_TRUE(p.error.empty()) << p.error;
+    auto r = p.run("lambda", "f.{(red, blue), (blue, red)}\ne\ne2\n", "--cycles 3");
+    // (x is still {}: both compositions with it are empty)
+    std::vector<std::string> expected = {"ok.out.false", "ok.out.false",
+                                         "rs.out.{(F_Col_red, F_Col_red), (F_Col_blue, F_Col_blue)}", "rs.out.{}",
+                                         "rs.out.{}"};
+    append(expected, {"ok.out.true", "ok.out.false", "ok.out.false", "rs.out.{(F_Col_red, F_Col_blue), (F_Col_blue, F_Col_blue)}"});
+    if (exact) {
+      EXPECT_EQ(r.status, 0) << r.messages;
+      expected.push_back("ok.out.true");
+    } else {
+      EXPECT_EQ(r.status, 3) << r.messages;
+      EXPECT_NE(r.messages.find("no finite graph"), std::string::npos) << r.messages;
+    }
+    EXPECT_EQ(outputs(r.trace), expected) << (exact ? "exact" : "native");
+    const std::string replay = replayTrace(p.project->model, *p.module, {}, r.trace,
+                                           exact ? semantics::DomainKind::Finite : semantics::DomainKind::Concrete);
+    // Native: the semantics stops where the program did (no graph over nat).
+    if (exact) {
+      EXPECT_EQ(replay, "");
+    } else {
+      EXPECT_NE(replay.find("conforms; after the trace: "), std::string::npos) << replay;
+      EXPECT_NE(replay.find("the type nat is infinite"), std::string::npos) << replay;
+    }
+  }
 }
 
 }  // namespace
