@@ -31,7 +31,8 @@ std::vector<int> reachableDefs(const Structure& s, int def) {
 std::string str(int n) { return std::to_string(n); }
 
 // robochart::kRecursiveFrames (machine.h): the runner's frame bound, so that the call that nests
-// too deep still finds a free frame and the runner reports it.
+// too deep still finds a free frame and the runner reports it. (The frames' array is declared
+// with the runtime's constant and initialised with this many elements: a mismatch does not compile.)
 constexpr int kRecursiveFrames = 17;
 
 // Can operation `def` call itself, directly or through others (`callers`: per definition, the
