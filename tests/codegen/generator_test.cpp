@@ -161,10 +161,13 @@ TEST(Generator, RefusesAnEnumerationThatHoldsItselfAtItsName) {
 }
 
 // A function the generator cannot write is reported once, at its first call, by name and type.
+// (Every parameter and result type has a C++ form now, relations with type parameters too, but
+// a vector whose size the checker could not read: a literal beyond 64 bits, which it lets pass
+// as an unknown size.)
 TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   std::string text = kSmall;
   text.replace(text.find("function f(n : nat) : nat { }"), 29,
-               "function f(n : nat) : nat { }\nfunction label(r : ?X <-> ?Y) : nat { }");
+               "function f(n : nat) : nat { }\nfunction label(r : ?X <-> ?Y) : vector(real, 99999999999999999999) { }");
   text.replace(text.find("entry x = f(x) + 1"), 18,
                "entry x = if label({(| x, 1 |)}) == label({(| 1, 1 |)}) then 1 else 0 end ; "
                "x = if label({(| 2, 1 |)}) == label({(| 0, 1 |)}) then 1 else 0 end");
@@ -174,7 +177,7 @@ TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   for (const Diagnostic& d : g->diags.all())
     if (d.code == "GEN1") {
       ++reports;
-      EXPECT_NE(d.message.find("'label' (its parameter r : ?X <-> ?Y, with a type parameter)"), std::string::npos) << d.message;
+      EXPECT_NE(d.message.find("'label' (its result type vector(real, ?)"), std::string::npos) << d.message;
     }
   EXPECT_EQ(reports, 1);
 }
@@ -219,6 +222,29 @@ TEST(Generator, AGenericFunctionUsedAsAValueIsRefused) {
   const std::string m = firstGen1(*g);
   EXPECT_NE(m.find("the generic function 'firstOf' as a value"), std::string::npos) << m;
   EXPECT_NE(m.find("pass a lambda that calls it instead"), std::string::npos) << m;
+}
+
+// The function_toolkit's totality tests need the carrier of the argument's function type; a
+// sequence is no set of pairs in the semantics (squash has no value there).
+TEST(Generator, FunctionToolkitCallsWithoutTheEnginesValueAreRefused) {
+  struct Case {
+    const char* entry;
+    const char* message;
+  };
+  for (const Case& c : {Case{"entry x = if isTotal({(| x, 1 |)}) then 1 else 0 end",
+                             "'isTotal' of a value whose type is not a function type (Set(nat * nat))"},
+                        Case{"entry x = if isSurjection(r) then 1 else 0 end", "'isSurjection' over nat ("},
+                        Case{"entry x = if squash(<1, 2>) == <1> then 1 else 0 end",
+                             "'squash' of a value that is not a relation or a function (Seq(nat))"}}) {
+    std::string text = kSmall;
+    text.replace(text.find("package P\n"), 10, "package P\nimport function_toolkit::*\nimport sequence_toolkit::*\n");
+    text.replace(text.find("var x : nat"), 11, "var x : nat, r : nat <-> nat");
+    text.replace(text.find("entry x = f(x) + 1"), 18, c.entry);
+    auto g = generate(text);
+    EXPECT_FALSE(g->ok) << c.entry;
+    const std::string m = firstGen1(*g);
+    EXPECT_NE(m.find(c.message), std::string::npos) << m;
+  }
 }
 
 TEST(Generator, ExactTypesUseTheCheckersSaturatingArithmetic) {
