@@ -73,11 +73,10 @@ std::string calledName(const sema::Model& model, SourceRange range) {
   return name;
 }
 
-// Each call of a defined operation runs the definition the semantics' structure gives it. For
-// operations that call each other the engine gives some calls another operation's definition
-// (semantics::buildStructure reserves a definition's index before compiling its body, and the
-// operations compiled inside it take that index first): code that followed the structure would
-// run the wrong operation, so such a call is refused until the engine is fixed.
+// Each call of a defined operation runs the definition the semantics' structure gives it, which
+// must be the operation the call names: the engine once gave calls between operations that call
+// each other the wrong definition (fixed: semantics::buildStructure now takes a definition's
+// slot before compiling its body). Kept as a guard, so that code never follows such a mistake.
 bool checkCallTargets(ModulePlan& plan) {
   bool ok = true;
   for (const auto& def : plan.structure.defs)
@@ -92,7 +91,7 @@ bool checkCallTargets(ModulePlan& plan) {
       message += written;
       message += "' yet: the semantics engine runs operation '";
       message += runs;
-      message += "' here (how the engine compiles recursive operations; docs/generate.md, Not yet)";
+      message += "' here (an internal error of the semantics engine: please report it)";
       plan.diags.error("GEN1", in.range, message);
       ok = false;
     }

@@ -138,15 +138,10 @@ TEST_P(Recursion, TheSeventeenthNestedCallStopsTheRun) {
 // Operations that call each other: the semantics engine's structure runs Odd where Odd calls
 // Even (its definitions' indices are reserved before their bodies are compiled, and Odd, compiled
 // inside Even, takes Even's), so the generator refuses the call rather than run the wrong operation.
-TEST(RecursionRefused, ACallTheEngineResolvesToAnotherOperation) {
-  const BuiltProject& p = builtModel(modelFolder("recursion-mutual", kMutual), "M", {});
-  EXPECT_NE(p.error.find("this call of 'Even' yet: the semantics engine runs operation 'Odd' here"), std::string::npos)
-      << p.error;
-}
-
-// What the model means (enable once the engine resolves those calls): alt.3 gives Even(3)
-// down.3, Odd(2) up.2, Even(1) down.1, Odd(0) up.0.
-TEST(RecursionRefused, DISABLED_OperationsThatCallEachOther) {
+// Operations that call each other: alt.3 gives Even(3) down.3, Odd(2) up.2, Even(1) down.1,
+// Odd(0) up.0 (the semantics once ran Odd for Odd's call of Even:
+// tests/semantics/recursive_operations_test.cpp).
+TEST(Recursion, OperationsThatCallEachOther) {
   const BuiltProject& p = builtModel(modelFolder("recursion-mutual", kMutual), "M", kSets);
   ASSERT_TRUE(p.error.empty()) << p.error;
   auto r = p.run("mutual", "alt.3\n", "--cycles 1");
