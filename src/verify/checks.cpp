@@ -226,12 +226,19 @@ class SemanticsRun {
         holds();
         result_.witness = behaviour(r, entered);
       } else {
-        fails(noBehaviour(result_.semantics, fmt::format("state {} is never entered in {} ({} states explored)",
-                                                         plan_.stateName, plan_.subjectName, r.stats.states)));
+        fails(noBehaviour(result_.semantics,
+                          fmt::format("state {} is never entered in {} ({} {}explored)", plan_.stateName,
+                                      plan_.subjectName, r.stats.states,
+                                      r.stats.persistentSets ? "states of persistent sets " : "states ")));
       }
     } else {
-      if (found) fails(behaviour(r, entered));
-      else holds();
+      if (found) {
+        fails(behaviour(r, entered));
+      } else {
+        holds();
+        if (r.stats.persistentSets && result_.message.empty())
+          result_.message = "states of persistent sets (--no-persistent-sets counts every state)";
+      }
     }
   }
 

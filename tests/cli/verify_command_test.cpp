@@ -442,4 +442,60 @@ controller C {
   EXPECT_EQ(full["assertions"][0]["message"], "") << full.dump(2);
 }
 
+// Reachability on persistent sets: two counters that run to 3 and stop, and a machine B whose
+// state u is never entered. Reduced, the counters run one after the other (B's moves are
+// observed, never the persistent set); the verdicts are the full search's, and a reachable
+// state's witness is the full search's shortest one.
+TEST(VerifyCommand, ReachabilityOnPersistentSets) {
+  const char* model = R"(package q
+controller C {
+  event a
+  event c
+  event b
+  stm A {
+    event a
+    var x : nat = 0
+    initial i
+    state s {}
+    transition t0 { from i to s }
+    transition t1 { from s to s trigger a condition x < 3 action x = x + 1 }
+  }
+  stm D {
+    event c
+    var y : nat = 0
+    initial i
+    state s {}
+    transition t0 { from i to s }
+    transition t1 { from s to s trigger c condition y < 3 action y = y + 1 }
+  }
+  stm B {
+    event b
+    initial i
+    state s0 {}
+    state s1 {}
+    state u {}
+    transition t0 { from i to s0 }
+    transition t1 { from s0 to s1 trigger b }
+    transition t2 { from s1 to s0 trigger b }
+  }
+  connection C on a to A on a
+  connection C on c to D on c
+  connection C on b to B on b
+}
+)";
+  TempProject p(Files{{"c.rct", model},
+                      {"c.assertions", "import q::*\nuntimed assertion U : C::B::u is not reachable in C\n"
+                                       "untimed assertion S : C::B::s1 is reachable in C\n"}});
+  auto reduced = verifyJson(p.path());
+  auto full = verifyJson(p.path() + " --no-persistent-sets");
+  ASSERT_EQ(reduced["assertions"].size(), 2u) << reduced.dump(2);
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(reduced["assertions"][i]["verdict"], "holds") << reduced.dump(2);
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(full["assertions"][i]["verdict"], "holds") << full.dump(2);
+  EXPECT_LT(reduced["assertions"][0]["states"].get<int>(), full["assertions"][0]["states"].get<int>() / 2)
+      << reduced.dump(2) << full.dump(2);
+  EXPECT_NE(reduced["assertions"][0]["message"].get<std::string>().find("states of persistent sets"), std::string::npos)
+      << reduced.dump(2);
+  EXPECT_EQ(reduced["assertions"][1]["witness"], full["assertions"][1]["witness"]) << "the shortest witness";
+}
+
 }  // namespace
