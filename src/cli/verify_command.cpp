@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
+#include <thread>
 
 #include "cli/commands.h"
 #include "verify/assertions.h"
@@ -16,6 +17,7 @@
 #include "verify/checks.h"
 #include "cli/verify_project.h"
 #include "cli/verify_report.h"
+#include "cli/verify_side_by_side.h"
 #include "sema/project.h"
 #include "syntax/diagnostics.h"
 #include "common/json_text.h"
@@ -33,6 +35,7 @@ struct VerifyOptions {
   std::string maxMemory;
   unsigned threads = 0;  // 0: one per core
   std::size_t minParallelBatch = 0;  // 0: the library's default (hidden option, for tests)
+  bool oneAtATime = false;  // hidden, for tests: assertions one after the other, each on every thread
   bool noWarnings = false;
   bool allowEmpty = false;
   bool noReduction = false;
@@ -138,12 +141,22 @@ int verifyOne(const VerifyOptions& opt, const std::vector<std::string>& paths,
 
   std::vector<AssertionResult> results;
   std::set<std::string> warned;
-  for (const auto& entry : entries) {
-    results.push_back(interrupted() ? skippedAssertion(entry) : verifyAssertion(*project, entry, settings));
-    // Each distinct instantiation warning once, as it happens (the same --set applies to all).
+  // Each distinct instantiation warning once (the same --set applies to all).
+  auto printWarnings = [&] {
     for (const auto& w : warnings)
       if (!opt.noWarnings && warned.insert(w).second) fmt::print(stderr, "{}\n", w);
     warnings.clear();
+  };
+  const unsigned threads = opt.threads != 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
+  if (threads > 1 && entries.size() > 1 && !opt.oneAtATime) {
+    // Several assertions: side by side, one per thread (verify.md "Threads").
+    results = verifySideBySide(*project, entries, settings, threads, warnings);
+    printWarnings();
+  } else {
+    for (const auto& entry : entries) {
+      results.push_back(interrupted() ? skippedAssertion(entry) : verifyAssertion(*project, entry, settings));
+      printWarnings();  // as it happens
+    }
   }
   progress.end();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -233,6 +246,8 @@ void addVerifyCommand(CLI::App& app, Action& run) {
       ->check(CLI::Range(1u, 1024u, "a thread count from 1 to 1024"));
   // Tests: expand even the smallest batches on several threads (results do not change).
   cmd->add_option("--min-parallel-batch", opt->minParallelBatch)->group("");
+  // Tests: one assertion at a time, each check on every thread (not side by side).
+  cmd->add_flag("--one-at-a-time", opt->oneAtATime)->group("");
   cmd->add_flag("--no-warnings", opt->noWarnings, "do not print warnings");
   cmd->add_flag("--no-reduction", opt->noReduction,
                 "explore every state: no chasing of local internal steps, no persistent sets, no compression");

@@ -66,28 +66,33 @@ TEST(VerifyThreads, OneAndTwoThreadsGiveTheSameReports) {
   for (const auto& folder : folders) {
     const std::string name = folder.filename().string();
     const VerifyRun one = verify(folder.string(), "--threads 1");
-    const VerifyRun two = verify(folder.string(), "--threads 2 --min-parallel-batch 1");
-    EXPECT_EQ(one.status, two.status) << name;
     auto a = nlohmann::json::parse(one.out, nullptr, false);
-    auto b = nlohmann::json::parse(two.out, nullptr, false);
-    if (a.is_discarded() || b.is_discarded() || !a.contains("assertions") || !b.contains("assertions")) {
-      ADD_FAILURE() << name << ": no report (status " << one.status << ", " << two.status << ")";
-      continue;
-    }
-    dropSeconds(a);
-    dropSeconds(b);
-    ASSERT_EQ(a["assertions"].size(), b["assertions"].size()) << name;
-    for (std::size_t i = 0; i < a["assertions"].size(); ++i) {
-      const auto& x = a["assertions"][i];
-      const auto& y = b["assertions"][i];
-      ++assertions;
-      if (x.contains("counterexample") && x["counterexample"].is_object()) ++counterexamples;
-      EXPECT_EQ(x["verdict"], y["verdict"]) << name << " " << x["name"];
-      EXPECT_EQ(steps(x["counterexample"]), steps(y["counterexample"])) << name << " " << x["name"];
-      EXPECT_EQ(x, y) << name << " " << x["name"] << ": the reports differ";
+    // Each check on two threads, one assertion after the other; then assertions side by side,
+    // each check on one thread (verify.md "Threads").
+    for (const char* mode : {"--threads 2 --min-parallel-batch 1 --one-at-a-time", "--threads 2"}) {
+      SCOPED_TRACE(mode);
+      const VerifyRun two = verify(folder.string(), mode);
+      EXPECT_EQ(one.status, two.status) << name;
+      auto b = nlohmann::json::parse(two.out, nullptr, false);
+      if (a.is_discarded() || b.is_discarded() || !a.contains("assertions") || !b.contains("assertions")) {
+        ADD_FAILURE() << name << ": no report (status " << one.status << ", " << two.status << ")";
+        continue;
+      }
+      dropSeconds(a);
+      dropSeconds(b);
+      ASSERT_EQ(a["assertions"].size(), b["assertions"].size()) << name;
+      for (std::size_t i = 0; i < a["assertions"].size(); ++i) {
+        const auto& x = a["assertions"][i];
+        const auto& y = b["assertions"][i];
+        ++assertions;
+        if (x.contains("counterexample") && x["counterexample"].is_object()) ++counterexamples;
+        EXPECT_EQ(x["verdict"], y["verdict"]) << name << " " << x["name"];
+        EXPECT_EQ(steps(x["counterexample"]), steps(y["counterexample"])) << name << " " << x["name"];
+        EXPECT_EQ(x, y) << name << " " << x["name"] << ": the reports differ";
+      }
     }
   }
-  std::printf("%zu assertions in %zu folders, %zu with a counter-example: the same on 1 and 2 threads\n", assertions,
+  std::printf("%zu assertion results in %zu folders, %zu with a counter-example: the same on 1 and 2 threads, side by side or not\n", assertions,
               folders.size(), counterexamples);
 }
 
