@@ -176,6 +176,34 @@ def raw_rows():
 machine_parallelism = None
 
 
+def side_by_side():
+    """Two copies of the question in one assertions file, every interleaving explored: --threads 1
+    checks them one after the other, --threads 2 side by side (verify.md "Threads"). Returns the
+    two wall times (the report's total seconds), or None."""
+    if not help_has("verify", "--no-persistent-sets"):
+        return None
+    d = os.path.join(work, "two")
+    os.makedirs(d)
+    twin("counters.rct.sh", [n, k], os.path.join(d, "counters.rct"))
+    with open(os.path.join(perf, "counters.assertions")) as f:
+        text = f.read()
+    with open(os.path.join(d, "one.assertions"), "w") as f:
+        f.write(text)
+    with open(os.path.join(d, "two.assertions"), "w") as f:
+        f.write(re.sub(r"assertion (\w+)", r"assertion \1_again", text))
+    times = []
+    for t in (1, 2):
+        status, out, err, rss = run([bin, "verify", d, "--set", f"core_nat={{0..{k}}}", "--format", "json",
+                                     "--no-persistent-sets", "--threads", str(t)])
+        try:
+            report = json.loads(out)
+            times.append(float(report["summary"]["seconds"]))
+        except (ValueError, KeyError):
+            print(f"robochart verify of two assertions failed (status {status}): {err[-1000:]}")
+            return None
+    return times
+
+
 spin = spin_row()
 if spin:
     rows.append(spin)
@@ -219,6 +247,11 @@ if spin and verify:
         print(f"    (persistent sets decide it from {best['states']} states; exploring every interleaving as SPIN "
               f"does here, robochart is {s:.2f}x SPIN's speed: {s / 5:.2f}x the aim)")
 speedup([r for r in verify if r.get("plain")], "verify")
+pair = side_by_side() if cores >= 2 else None
+if pair and pair[1] > 0:
+    s = pair[0] / pair[1]
+    print(f"  two assertions (every interleaving): {pair[0]:.2f} s one after the other, {pair[1]:.2f} s side by side "
+          f"with --threads 2: {s:.2f}x (aim >= 1.7x: {s / 1.7:.2f}x the aim)")
 # The same states both ways: the cached row without persistent sets when there is one.
 cached = [r for r in verify if "--no-persistent-sets" in r["name"]] or [r for r in verify if r.get("plain") and r["threads"] == 1]
 uncached = [r for r in verify if "--no-move-cache" in r["name"]]
