@@ -65,8 +65,11 @@ csp::Value fieldValue(const std::string& text) {
 
 // The element processes of RoboTool's CSP. `FVS__` is `VS__` (`VS__ = FVS__`); `HEXT__` and
 // `HUP__` are `O__` with the shared variables' external writes and `share__` blocked, events that
-// robochart's `O__` does not offer (machine_parts.h), so they are `O__`.
-const char* const kProcessSuffixes[] = {"::O__", "::D__", "::VS_O__", "::VS__", "::FVS__", "::HEXT__", "::HUP__"};
+// robochart's `O__` does not offer (machine_parts.h), so they are `O__`. `AS_O__` ("O version
+// with visible assignments") RoboTool generates for modules only, with the same body as the
+// module's `O__` (navigation csp-gen, defs/Turtlebot.csp).
+const char* const kProcessSuffixes[] = {"::O__", "::D__", "::VS_O__", "::VS__", "::FVS__", "::HEXT__", "::HUP__",
+                                        "::AS_O__"};
 
 // RoboTool's processes with the memory or clock traffic visible, which robochart's semantics
 // does not produce (docs/semantics-notes.md, "RoboTool's machine parts in csp blocks").
@@ -339,6 +342,12 @@ std::unique_ptr<check::TransitionSystem> ModelResolver::process(std::string_view
     }
   if (!element) {
     if (error) *error = fmt::format("'{}' is not the process of a model element (O__, D__ or VS_O__)", name);
+    return nullptr;
+  }
+  if (name.ends_with("::AS_O__") && element->kind != ast::ItemKind::Module) {
+    if (error)
+      *error = fmt::format("'{}': RoboTool defines AS_O__ for modules only (for this {}, use O__, the same process)",
+                           name, ast::kindName(element->kind));
     return nullptr;
   }
   BuildRequest request = base_;

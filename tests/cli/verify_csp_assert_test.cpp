@@ -323,4 +323,35 @@ csp-end
   EXPECT_EQ(entry(j, "V#5")["verdict"], "error") << "no state Nope: " << entry(j, "V#5").dump(2);
 }
 
+// AS_O__ ("O version with visible assignments"): RoboTool generates it for modules only, with the
+// module's O__ body (navigation csp-gen); for another element it is an error that says so.
+TEST(VerifyCspAssert, AsOIsTheModulesO) {
+  const char* model = R"(package p
+interface I { event a }
+robotic platform R { uses I }
+stm S {
+  uses I
+  initial i
+  state s0 {}
+  transition t0 { from i to s0 }
+  transition t1 { from s0 to s0 trigger a }
+}
+controller C { uses I sref s = S connection C on a to s on a }
+module M { rref r = R cref c = C connection r on a to c on a ( _async ) }
+)";
+  const char* asserts = R"(import p::*
+untimed csp A csp-begin
+assert p::M::AS_O__(0) [FD= p::M::O__(0)
+assert p::M::O__(0) [FD= p::M::AS_O__(0)
+assert p::C::AS_O__(0) [T= p::C::O__(0)
+csp-end
+)";
+  TempProject p(Files{{"m.rct", model}, {"m.assertions", asserts}});
+  auto j = verifyJson(p.path());
+  EXPECT_EQ(entry(j, "A#1")["verdict"], "holds") << entry(j, "A#1").dump(2);
+  EXPECT_EQ(entry(j, "A#2")["verdict"], "holds") << entry(j, "A#2").dump(2);
+  EXPECT_EQ(entry(j, "A#3")["verdict"], "error") << entry(j, "A#3").dump(2);
+  EXPECT_NE(message(entry(j, "A#3")).find("AS_O__ for modules only"), std::string::npos) << entry(j, "A#3").dump(2);
+}
+
 }  // namespace
