@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <sys/stat.h>
 
@@ -16,8 +17,24 @@ SourceRange SourceRange::cover(SourceRange a, SourceRange b) {
 }
 
 FileId SourceManager::addBuffer(std::string path, std::string text) {
-  files_.push_back(File{std::move(path), std::move(text), {}});
+  File f{std::move(path), std::move(text), {0}};
+  for (uint32_t i = 0; i < f.text.size(); ++i)
+    if (f.text[i] == '\n') f.lineStarts.push_back(i + 1);
+  std::unique_lock guard(lock_.mutex);
+  files_.push_back(std::move(f));
   return static_cast<FileId>(files_.size() - 1);
+}
+
+const SourceManager::File& SourceManager::file(FileId id) const {
+  std::shared_lock guard(lock_.mutex);
+  return files_[id];  // the element stays where it is: only files_'s index moves
+}
+
+std::string_view SourceManager::text(FileId id) const { return file(id).text; }
+const std::string& SourceManager::path(FileId id) const { return file(id).path; }
+size_t SourceManager::fileCount() const {
+  std::shared_lock guard(lock_.mutex);
+  return files_.size();
 }
 
 FileId SourceManager::addFile(const std::string& path, std::string* error) {
@@ -62,27 +79,18 @@ FileId SourceManager::addFile(const std::string& path, std::string* error) {
   return addBuffer(path, std::move(buffer).str());
 }
 
-const std::vector<uint32_t>& SourceManager::lineStarts(FileId id) const {
-  const File& f = files_[id];
-  if (f.lineStarts.empty()) {
-    f.lineStarts.push_back(0);
-    for (uint32_t i = 0; i < f.text.size(); ++i)
-      if (f.text[i] == '\n') f.lineStarts.push_back(i + 1);
-  }
-  return f.lineStarts;
-}
-
 LineCol SourceManager::lineCol(FileId id, uint32_t offset) const {
-  const auto& starts = lineStarts(id);
+  const auto& starts = file(id).lineStarts;
   auto it = std::upper_bound(starts.begin(), starts.end(), offset);
   uint32_t line = static_cast<uint32_t>(it - starts.begin());  // >= 1 since starts[0] == 0
   return LineCol{line, offset - starts[line - 1] + 1};
 }
 
 std::string_view SourceManager::lineText(FileId id, uint32_t line) const {
-  const auto& starts = lineStarts(id);
+  const File& f = file(id);
+  const auto& starts = f.lineStarts;
   if (line == 0 || line > starts.size()) return {};
-  std::string_view text = files_[id].text;
+  std::string_view text = f.text;
   uint32_t begin = starts[line - 1];
   uint32_t end = line < starts.size() ? starts[line] - 1 : static_cast<uint32_t>(text.size());
   if (end > begin && text[end - 1] == '\r') --end;

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 #include <deque>
+#include <shared_mutex>
 #include <vector>
 
 namespace rc {
@@ -30,7 +31,9 @@ struct LineCol {
 };
 
 // Owns the text of every file of a project. Files are never removed, so a FileId and a
-// string_view into its text stay valid for the manager's lifetime.
+// string_view into its text stay valid for the manager's lifetime. Safe to use from several
+// threads at once: checks side by side add the buffers of their instantiations (`--set`
+// values, bounds) while others read (a lock keeps the file list whole).
 // The largest file read as a model or trace source (docs/check.md): 64 MiB.
 inline constexpr std::uint64_t kMaxFileBytes = 64ull << 20;
 
@@ -41,9 +44,9 @@ class SourceManager {
   // Reads a file from disk. Returns kNoFile and sets `error` when it cannot be read.
   FileId addFile(const std::string& path, std::string* error);
 
-  std::string_view text(FileId id) const { return files_[id].text; }
-  const std::string& path(FileId id) const { return files_[id].path; }
-  size_t fileCount() const { return files_.size(); }
+  std::string_view text(FileId id) const;
+  const std::string& path(FileId id) const;
+  size_t fileCount() const;
 
   LineCol lineCol(FileId id, uint32_t offset) const;
   // The text of line `line` (1-based) without its line break.
@@ -53,10 +56,17 @@ class SourceManager {
   struct File {
     std::string path;
     std::string text;
-    mutable std::vector<uint32_t> lineStarts;  // built lazily on first lookup
+    std::vector<uint32_t> lineStarts;  // the offset of each line's first byte
   };
-  const std::vector<uint32_t>& lineStarts(FileId id) const;
+  const File& file(FileId id) const;
   std::deque<File> files_;  // a deque: adding a file moves no other (short texts live inside their string)
+  // Guards files_ (not the files, which never change once added). A copy gets a lock of its own.
+  struct Lock {
+    Lock() = default;
+    Lock(const Lock&) {}
+    Lock& operator=(const Lock&) { return *this; }
+    mutable std::shared_mutex mutex;
+  } lock_;
 };
 
 }  // namespace rc
