@@ -672,9 +672,12 @@ std::string call(DefScope& s, const Expr& e) {
       }
     return unsupported(s, e.range, what);
   };
+  // Said only of a type that has a type variable: `?` alone may be an unknown vector size.
   auto typeText = [&](const sema::Type* t) {
-    const std::string text = sema::typeToString(t);
-    return text.find('?') != std::string::npos ? text + ", with a type parameter" : text;
+    std::vector<std::string> own;
+    typeVariables(t, own);
+    std::string text = sema::typeToString(t);
+    return own.empty() ? text : text.append(", with a type parameter");
   };
   std::vector<std::string> vars;
   typeVariables(s.model.typeOf(*fn), vars);

@@ -31,18 +31,27 @@ bool isIntegerType(const Type* t) {
   return t && (t->kind == TypeKind::Nat || t->kind == TypeKind::Int || t->kind == TypeKind::Error);
 }
 
+// The value of an integer literal used as a size; -1 when it does not fit in 64 bits (a size
+// that large could never be a vector's: it is reported, not taken as an unknown size).
+int64_t literalSize(const Expr* lit, const Expr* use, const std::string& via, DiagnosticEngine& diags) {
+  try {
+    return std::stoll(lit->text);
+  } catch (...) {
+    std::string msg = "the size ";
+    msg.append(lit->text).append(" of a vector or matrix");
+    if (!via.empty()) msg.append(" (the value of constant '").append(via).append("')");
+    msg.append(" is too large: a size must be at most 9223372036854775807; give a smaller size");
+    diags.error("VectorDim", use->range, msg);
+    return -1;
+  }
+}
+
 // The size of a vector or matrix: an integer literal, or a constant of integer type (its value
 // when it is initialised with a literal, else unknown = -1).
 int64_t dimension(Model& m, const Expr* e, DiagnosticEngine& diags) {
   const Expr* x = stripParens(e);
   if (!x) return -1;
-  if (x->kind == ExprKind::IntLit) {
-    try {
-      return std::stoll(x->text);
-    } catch (...) {
-      return -1;
-    }
-  }
+  if (x->kind == ExprKind::IntLit) return literalSize(x, e, "", diags);
   if (x->kind == ExprKind::NameRef) {
     const auto* v = as<VarDecl>(m.target(x->name));
     if (!v && !m.qnTarget.count(&x->name)) return -1;  // unresolved: reported already
@@ -50,7 +59,7 @@ int64_t dimension(Model& m, const Expr* e, DiagnosticEngine& diags) {
       const Type* t = v->type ? typeFromExpr(m, v->type.get(), diags) : nullptr;
       if (isIntegerType(t)) {
         const Expr* init = stripParens(v->init.get());
-        if (init && init->kind == ExprKind::IntLit) return dimension(m, init, diags);
+        if (init && init->kind == ExprKind::IntLit) return literalSize(init, e, v->name.text, diags);
         return -1;
       }
       diags.error("VectorDim", e->range,

@@ -166,8 +166,12 @@ TEST(Generator, RefusesAnEnumerationThatHoldsItselfAtItsName) {
 // as an unknown size.)
 TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   std::string text = kSmall;
+  // A vector whose size is a constant computed by an expression: an unknown size to the checker
+  // (an unknown size has no std::array form). The result type has no type parameter, so the
+  // message does not say it has one, although it prints a '?'.
   text.replace(text.find("function f(n : nat) : nat { }"), 29,
-               "function f(n : nat) : nat { }\nfunction label(r : ?X <-> ?Y) : vector(real, 99999999999999999999) { }");
+               "function f(n : nat) : nat { }\ninterface K { const n : nat = 1 + 1 }\n"
+               "function label(r : ?X <-> ?Y) : vector(real, K::n) { }");
   text.replace(text.find("entry x = f(x) + 1"), 18,
                "entry x = if label({(| x, 1 |)}) == label({(| 1, 1 |)}) then 1 else 0 end ; "
                "x = if label({(| 2, 1 |)}) == label({(| 0, 1 |)}) then 1 else 0 end");
@@ -177,7 +181,8 @@ TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   for (const Diagnostic& d : g->diags.all())
     if (d.code == "GEN1") {
       ++reports;
-      EXPECT_NE(d.message.find("'label' (its result type vector(real, ?)"), std::string::npos) << d.message;
+      EXPECT_NE(d.message.find("'label' (its result type vector(real, ?)) yet"), std::string::npos) << d.message;
+      EXPECT_EQ(d.message.find("type parameter"), std::string::npos) << d.message;
     }
   EXPECT_EQ(reports, 1);
 }

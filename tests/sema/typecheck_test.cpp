@@ -211,6 +211,28 @@ TEST(TypeRules, VectorDimensions) {
   }
 }
 
+TEST(TypeRules, AVectorSizeTooLargeFor64BitsIsALocatedError) {
+  // Not an unknown size (which would pass the checker and fail later, far from its cause).
+  auto p = checkText("interface I {\n  var v : vector(real, 99999999999999999999999)\n}");
+  const auto* d = findDiag(*p, "VectorDim");
+  ASSERT_NE(d, nullptr) << allDiags(*p);
+  EXPECT_EQ(d->severity, rc::Severity::Error);
+  EXPECT_NE(d->message.find("the size 99999999999999999999999 of a vector or matrix is too large"), std::string::npos)
+      << d->message;
+  EXPECT_NE(d->message.find("give a smaller size"), std::string::npos) << d->message;
+  EXPECT_EQ(where(*p, *d), "2:24");
+  // Through a constant: reported where the constant is used as a size, naming it; a matrix's
+  // second size too.
+  auto c = checkText("interface I {\n  const n : nat = 18446744073709551616\n  var m : matrix(int, 2, n)\n}");
+  const auto* e = findDiag(*c, "VectorDim");
+  ASSERT_NE(e, nullptr) << allDiags(*c);
+  EXPECT_NE(e->message.find("(the value of constant 'n')"), std::string::npos) << e->message;
+  EXPECT_EQ(where(*c, *e), "3:26");
+  // The largest size that fits is not reported here.
+  auto ok = checkText("interface I { var v : vector(real, 9223372036854775807) }");
+  EXPECT_FALSE(hasDiag(*ok, "VectorDim", "too large")) << allDiags(*ok);
+}
+
 TEST(TypeRules, VectorAndMatrixProductsNeedMatchingSizes) {
   // Types of the products (language.md §8) and the sizes that must agree: a 2×3 matrix times a
   // 3-vector is a 2-vector; times a 2-vector it is an error; inverse needs a square matrix.
