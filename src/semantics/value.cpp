@@ -373,6 +373,24 @@ std::optional<Value> parseEventValue(std::string_view text, const sema::Type* ty
       }
       return seq ? Value::seq(std::move(elems)) : Value::set(std::move(elems));
     }
+    case sema::TypeKind::Function:
+    case sema::TypeKind::Relation: {
+      // The engine's value of either is the set of its pairs, printed as a set of pairs:
+      // `{(1, Pkg_Col_red), (2, Pkg_Col_blue)}`, `{}` when empty. A function's pairs have
+      // distinct first components, or the text is no function.
+      if (type->args.size() != 2) return std::nullopt;
+      sema::Type pair;
+      pair.kind = sema::TypeKind::Product;
+      pair.args = {type->args[0], type->args[1]};
+      sema::Type pairs;
+      pairs.kind = sema::TypeKind::Set;
+      pairs.args = {&pair};
+      auto v = parseEventValue(text, &pairs, model, concreteReals);
+      if (!v || type->kind == sema::TypeKind::Relation) return v;
+      for (std::size_t k = 1; k < v->elems.size(); ++k)  // sorted: equal first components are adjacent
+        if (v->elems[k].elems[0] == v->elems[k - 1].elems[0]) return std::nullopt;
+      return v;
+    }
     case sema::TypeKind::Vector:
     case sema::TypeKind::Matrix: {
       // Spelled as sequences (`<1, 2>`, a matrix `<<1, 2>, <3, 4>>`) of exactly the type's shape.

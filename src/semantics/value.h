@@ -78,7 +78,8 @@ std::vector<std::string_view> splitOutsideBrackets(std::string_view text, char s
 std::vector<const sema::Type*> literalParameterTypes(const sema::Model& model, const ast::Decl* enumDecl, std::int64_t index);
 
 // The inverse of toEventString for a value of `type` (bool, nat, int, real, strings, enumerations,
-// given types, and tuples, records, sequences and sets of those): the value a recorded trace spells
+// given types, and tuples, records, sequences and sets of those; relations and functions as the
+// sets of pairs they are, `{(1, 2), (3, 4)}`): the value a recorded trace spells
 // `text`, or nullopt when `text` is not such a value. `concreteReals`: a `real` reads as a
 // double (else as an integer).
 std::optional<Value> parseEventValue(std::string_view text, const sema::Type* type, const sema::Model& model,

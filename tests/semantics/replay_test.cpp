@@ -108,6 +108,45 @@ TEST(Replay, VisibleInputOfAHugeTypeTakesTheRecordedValue) {
   EXPECT_NE(checked.errors.find("more than 65536"), std::string::npos) << checked.errors;
 }
 
+// Inputs of relation and function types are read as the engine prints them: sets of pairs (here
+// types too large to enumerate at core_nat = {0..2}, 2^27 and 3^27 values, so that the replay
+// reads the recorded value instead of matching it among the alphabet's events).
+const char* kRelationInput = R"(package P
+stm M {
+  event rel : (nat * nat) <-> nat
+  event fun : (nat * nat * nat) -> boolean
+  event ok
+  event bad
+  var v : (nat * nat) <-> nat
+  var w : (nat * nat * nat) -> boolean
+  initial i
+  state s {}
+  state a {}
+  state b {}
+  transition t0 { from i to s }
+  transition t1 { from s to a trigger rel?v }
+  transition t2 { from a to b condition v == {(| (| 1, 1 |), 2 |), (| (| 1, 1 |), 0 |)} action ok }
+  transition t3 { from a to b condition v != {(| (| 1, 1 |), 2 |), (| (| 1, 1 |), 0 |)} action bad }
+  transition t4 { from b to s trigger fun?w condition w == {(| (| 0, 1, 2 |), true |)} action ok }
+}
+)";
+
+TEST(Replay, InputsOfRelationAndFunctionTypesReadAsSetsOfPairs) {
+  auto b = build(kRelationInput, "P::M", true, {}, true);
+  ASSERT_TRUE(b.system) << b.errors;
+  EXPECT_TRUE(replayTrace(*b.system, {"P::M::rel.in.{((1, 1), 0), ((1, 1), 2)}", "P::M::ok.out",
+                                      "P::M::fun.in.{((0, 1, 2), true)}", "P::M::ok.out"})
+                  .conforms);
+  EXPECT_TRUE(replayTrace(*b.system, {"P::M::rel.in.{}", "P::M::bad.out"}).conforms);
+  EXPECT_FALSE(replayTrace(*b.system, {"P::M::rel.in.{((1, 1), 0), ((1, 1), 2)}", "P::M::bad.out"}).conforms);
+  // Not a function: 0 has two images.
+  auto notFunction = replayTrace(*b.system, {"P::M::rel.in.{((1, 1), 2), ((1, 1), 0)}", "P::M::ok.out",
+                                             "P::M::fun.in.{((0, 1, 2), true), ((0, 1, 2), false)}"});
+  EXPECT_FALSE(notFunction.conforms);
+  // The checker needs every event of the alphabet: it refuses to build the system.
+  EXPECT_FALSE(build(kRelationInput, "P::M", true).system);
+}
+
 TEST(Replay, AnInputNoOneSendsOfAHugeTypeCannotBeDecided) {
   // `x` is connected to nothing: the machine takes any value, a choice over 573,807 values
   // that the replay must follow and cannot enumerate.
