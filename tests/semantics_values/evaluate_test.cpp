@@ -243,7 +243,8 @@ TEST(Evaluate, SequenceToolkit) {
       "const t : boolean = prefix(<1>, <1, 2>)\nconst u : boolean = suffix(<1>, <1, 2>)\n"
       "const v : boolean = infix(<2>, <1, 2>)\nconst w : Seq(nat) = dconcat(<<1>, <2>>)\n"
       "const x : nat <-> nat = iter(2, {(| 0, 1 |), (| 1, 2 |)})\n"
-      "const y : Seq(nat) = tail(<>)\n"));
+      "const y : Seq(nat) = tail(<>)\n"
+      "const z : boolean = hasMax({3})\nconst z0 : boolean = hasMax({})\n"));
   EXPECT_EQ(f.value("a"), "<0, 1, 2>");
   EXPECT_EQ(f.value("b"), "2");
   EXPECT_EQ(f.value("c"), "false");
@@ -268,6 +269,8 @@ TEST(Evaluate, SequenceToolkit) {
   EXPECT_EQ(f.value("w"), "<1, 2>");
   EXPECT_EQ(f.value("x"), "{(| 0, 2 |)}");
   EXPECT_EQ(f.value("y").rfind("<blocked", 0), 0u);
+  EXPECT_EQ(f.value("z"), "true");
+  EXPECT_EQ(f.value("z0"), "false");
 }
 
 TEST(Evaluate, UnsupportedConstructsAreErrorsWithARange) {
