@@ -185,6 +185,19 @@ TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
       EXPECT_EQ(d.message.find("type parameter"), std::string::npos) << d.message;
     }
   EXPECT_EQ(reports, 1);
+  // A type that has a type parameter is said to have one.
+  std::string generic = kSmall;
+  generic.replace(generic.find("function f(n : nat) : nat { }"), 29,
+                  "function f(n : nat) : nat { }\ninterface K { const n : nat = 1 + 1 }\n"
+                  "function lab(w : vector(?X, K::n)) : nat { }");
+  generic.replace(generic.find("entry x = f(x) + 1"), 18, "entry x = lab([| 1, 2 |])");
+  auto h = generate(generic);
+  EXPECT_FALSE(h->ok);
+  std::string message;
+  for (const Diagnostic& d : h->diags.all())
+    if (d.code == "GEN1") message = d.message;
+  EXPECT_NE(message.find("'lab' (its parameter w : vector(?X, ?), with a type parameter)"), std::string::npos)
+      << message;
 }
 
 // What the generator still refuses of functions and comprehensions, each with a message that
