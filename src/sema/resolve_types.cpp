@@ -1,4 +1,5 @@
 // The Types that type expressions denote, and the declared types of declarations.
+#include <optional>
 #include <string>
 
 #include "sema/resolve_resolver.h"
@@ -46,8 +47,53 @@ int64_t literalSize(const Expr* lit, const Expr* use, const std::string& via, Di
   }
 }
 
+// The value of a constant's initialiser made of integer literals, constants initialised so,
+// parentheses, unary minus and + - * %; nullopt for anything else (a constant set at
+// instantiation has no value here; `/` is real division) and when a step overflows or takes %
+// of a negative number or by zero or less.
+std::optional<int64_t> constantInteger(Model& m, const Expr* e, int depth) {
+  e = stripParens(e);
+  if (!e || depth > 32) return std::nullopt;
+  switch (e->kind) {
+    case ExprKind::IntLit:
+      try {
+        return std::stoll(e->text);
+      } catch (...) {
+        return std::nullopt;
+      }
+    case ExprKind::NameRef: {
+      const auto* v = as<VarDecl>(m.target(e->name));
+      if (!v || !v->isConst || !v->init) return std::nullopt;
+      return constantInteger(m, v->init.get(), depth + 1);
+    }
+    case ExprKind::Unary: {
+      if (e->uop != UnaryOp::Neg || e->ops.empty()) return std::nullopt;
+      const auto x = constantInteger(m, e->ops[0].get(), depth + 1);
+      if (!x || *x == INT64_MIN) return std::nullopt;
+      return -*x;
+    }
+    case ExprKind::Binary: {
+      if (e->ops.size() < 2) return std::nullopt;
+      const auto a = constantInteger(m, e->ops[0].get(), depth + 1), b = constantInteger(m, e->ops[1].get(), depth + 1);
+      if (!a || !b) return std::nullopt;
+      int64_t r = 0;
+      switch (e->bop) {
+        case BinaryOp::Plus: return __builtin_add_overflow(*a, *b, &r) ? std::nullopt : std::optional<int64_t>(r);
+        case BinaryOp::Minus: return __builtin_sub_overflow(*a, *b, &r) ? std::nullopt : std::optional<int64_t>(r);
+        case BinaryOp::Mul: return __builtin_mul_overflow(*a, *b, &r) ? std::nullopt : std::optional<int64_t>(r);
+        case BinaryOp::Mod:
+          if (*a < 0 || *b <= 0) return std::nullopt;
+          return *a % *b;
+        default: return std::nullopt;
+      }
+    }
+    default: return std::nullopt;
+  }
+}
+
 // The size of a vector or matrix: an integer literal, or a constant of integer type (its value
-// when it is initialised with a literal, else unknown = -1).
+// when its initialiser is a constant integer expression, else unknown = -1: a constant set at
+// instantiation).
 int64_t dimension(Model& m, const Expr* e, DiagnosticEngine& diags) {
   const Expr* x = stripParens(e);
   if (!x) return -1;
@@ -60,6 +106,7 @@ int64_t dimension(Model& m, const Expr* e, DiagnosticEngine& diags) {
       if (isIntegerType(t)) {
         const Expr* init = stripParens(v->init.get());
         if (init && init->kind == ExprKind::IntLit) return literalSize(init, e, v->name.text, diags);
+        if (const auto value = constantInteger(m, init, 1)) return *value;
         return -1;
       }
       diags.error("VectorDim", e->range,

@@ -162,15 +162,14 @@ TEST(Generator, RefusesAnEnumerationThatHoldsItselfAtItsName) {
 
 // A function the generator cannot write is reported once, at its first call, by name and type.
 // (Every parameter and result type has a C++ form now, relations with type parameters too, but
-// a vector whose size the checker could not read: a literal beyond 64 bits, which it lets pass
-// as an unknown size.)
+// a vector whose size the checker cannot know: a constant given only at instantiation.)
 TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   std::string text = kSmall;
-  // A vector whose size is a constant computed by an expression: an unknown size to the checker
+  // A vector whose size is a constant given at instantiation: an unknown size to the checker
   // (an unknown size has no std::array form). The result type has no type parameter, so the
   // message does not say it has one, although it prints a '?'.
   text.replace(text.find("function f(n : nat) : nat { }"), 29,
-               "function f(n : nat) : nat { }\ninterface K { const n : nat = 1 + 1 }\n"
+               "function f(n : nat) : nat { }\ninterface K { const n : nat }\n"
                "function label(r : ?X <-> ?Y) : vector(real, K::n) { }");
   text.replace(text.find("entry x = f(x) + 1"), 18,
                "entry x = if label({(| x, 1 |)}) == label({(| 1, 1 |)}) then 1 else 0 end ; "
@@ -188,7 +187,7 @@ TEST(Generator, UnsupportedFunctionIsReportedOnceByName) {
   // A type that has a type parameter is said to have one.
   std::string generic = kSmall;
   generic.replace(generic.find("function f(n : nat) : nat { }"), 29,
-                  "function f(n : nat) : nat { }\ninterface K { const n : nat = 1 + 1 }\n"
+                  "function f(n : nat) : nat { }\ninterface K { const n : nat }\n"
                   "function lab(w : vector(?X, K::n)) : nat { }");
   generic.replace(generic.find("entry x = f(x) + 1"), 18, "entry x = lab([| 1, 2 |])");
   auto h = generate(generic);

@@ -233,6 +233,18 @@ TEST(TypeRules, AVectorSizeTooLargeFor64BitsIsALocatedError) {
   EXPECT_FALSE(hasDiag(*ok, "VectorDim", "too large")) << allDiags(*ok);
 }
 
+TEST(TypeRules, AVectorSizeFromAConstantExpressionIsKnown) {
+  // `const n : nat = 1 + 1` is 2: a 3-vector does not initialise a vector(nat, n), as with a
+  // literal 2 (before, n was an unknown size, which matched any size).
+  auto bad = checkText("interface I {\n  const n : nat = 1 + 1\n  var v : vector(nat, n) = [| 1, 2, 3 |]\n}");
+  EXPECT_TRUE(hasDiag(*bad, "VarInitType", "")) << allDiags(*bad);
+  auto good = checkText("interface I {\n  const n : nat = (2 + 4) % 4\n  var v : vector(nat, n) = [| 1, 2 |]\n}");
+  EXPECT_FALSE(hasDiag(*good, "VarInitType", "")) << allDiags(*good);
+  // Through another constant.
+  auto chain = checkText("interface I {\n  const k : nat = 2\n  const n : nat = k + 1\n  var v : vector(nat, n) = [| 1, 2 |]\n}");
+  EXPECT_TRUE(hasDiag(*chain, "VarInitType", "")) << allDiags(*chain);
+}
+
 TEST(TypeRules, VectorAndMatrixProductsNeedMatchingSizes) {
   // Types of the products (language.md §8) and the sizes that must agree: a 2×3 matrix times a
   // 3-vector is a 2-vector; times a 2-vector it is an error; inverse needs a square matrix.
