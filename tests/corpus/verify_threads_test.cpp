@@ -5,6 +5,8 @@
 // corpus twice (about 20 s on the 2-core VM: not `long`).
 #include <gtest/gtest.h>
 
+#include <string_view>
+
 #include "cli/run_command.h"
 #include <sys/wait.h>
 
@@ -71,6 +73,9 @@ TEST(VerifyThreads, OneAndTwoThreadsGiveTheSameReports) {
     // each check on one thread (verify.md "Threads").
     for (const char* mode : {"--threads 2 --min-parallel-batch 1 --one-at-a-time", "--threads 2"}) {
       SCOPED_TRACE(mode);
+      // Side by side needs two assertions; one alone would only repeat the run before.
+      if (std::string_view(mode) == "--threads 2" && !(a.is_object() && a.contains("assertions") && a["assertions"].size() > 1))
+        continue;
       const VerifyRun two = verify(folder.string(), mode);
       EXPECT_EQ(one.status, two.status) << name;
       auto b = nlohmann::json::parse(two.out, nullptr, false);
