@@ -49,9 +49,9 @@ int64_t literalSize(const Expr* lit, const Expr* use, const std::string& via, Di
 
 // The value of a constant's initialiser made of integer literals, constants initialised so,
 // parentheses, unary minus and + - * %; nullopt for anything else (a constant set at
-// instantiation has no value here; `/` is real division) and when a step overflows or takes %
-// of a negative number or by zero or less.
-std::optional<int64_t> constantInteger(Model& m, const Expr* e, int depth) {
+// instantiation has no value here; `/` is real division) and when a step takes % of a negative
+// number or by zero or less; nullopt with `overflow` set when a literal or a step leaves 64 bits.
+std::optional<int64_t> constantInteger(Model& m, const Expr* e, int depth, bool& overflow) {
   e = stripParens(e);
   if (!e || depth > 32) return std::nullopt;
   switch (e->kind) {
@@ -59,28 +59,36 @@ std::optional<int64_t> constantInteger(Model& m, const Expr* e, int depth) {
       try {
         return std::stoll(e->text);
       } catch (...) {
+        overflow = true;
         return std::nullopt;
       }
     case ExprKind::NameRef: {
       const auto* v = as<VarDecl>(m.target(e->name));
       if (!v || !v->isConst || !v->init) return std::nullopt;
-      return constantInteger(m, v->init.get(), depth + 1);
+      return constantInteger(m, v->init.get(), depth + 1, overflow);
     }
     case ExprKind::Unary: {
       if (e->uop != UnaryOp::Neg || e->ops.empty()) return std::nullopt;
-      const auto x = constantInteger(m, e->ops[0].get(), depth + 1);
+      const auto x = constantInteger(m, e->ops[0].get(), depth + 1, overflow);
+      if (x && *x == INT64_MIN) overflow = true;
       if (!x || *x == INT64_MIN) return std::nullopt;
       return -*x;
     }
     case ExprKind::Binary: {
       if (e->ops.size() < 2) return std::nullopt;
-      const auto a = constantInteger(m, e->ops[0].get(), depth + 1), b = constantInteger(m, e->ops[1].get(), depth + 1);
+      const auto a = constantInteger(m, e->ops[0].get(), depth + 1, overflow), b = constantInteger(m, e->ops[1].get(), depth + 1, overflow);
       if (!a || !b) return std::nullopt;
       int64_t r = 0;
       switch (e->bop) {
-        case BinaryOp::Plus: return __builtin_add_overflow(*a, *b, &r) ? std::nullopt : std::optional<int64_t>(r);
-        case BinaryOp::Minus: return __builtin_sub_overflow(*a, *b, &r) ? std::nullopt : std::optional<int64_t>(r);
-        case BinaryOp::Mul: return __builtin_mul_overflow(*a, *b, &r) ? std::nullopt : std::optional<int64_t>(r);
+        case BinaryOp::Plus:
+          if (__builtin_add_overflow(*a, *b, &r)) overflow = true;
+          return overflow ? std::nullopt : std::optional<int64_t>(r);
+        case BinaryOp::Minus:
+          if (__builtin_sub_overflow(*a, *b, &r)) overflow = true;
+          return overflow ? std::nullopt : std::optional<int64_t>(r);
+        case BinaryOp::Mul:
+          if (__builtin_mul_overflow(*a, *b, &r)) overflow = true;
+          return overflow ? std::nullopt : std::optional<int64_t>(r);
         case BinaryOp::Mod:
           if (*a < 0 || *b <= 0) return std::nullopt;
           return *a % *b;
@@ -106,7 +114,12 @@ int64_t dimension(Model& m, const Expr* e, DiagnosticEngine& diags) {
       if (isIntegerType(t)) {
         const Expr* init = stripParens(v->init.get());
         if (init && init->kind == ExprKind::IntLit) return literalSize(init, e, v->name.text, diags);
-        if (const auto value = constantInteger(m, init, 1)) return *value;
+        bool overflow = false;
+        if (const auto value = constantInteger(m, init, 1, overflow)) return *value;
+        if (overflow)
+          diags.error("VectorDim", e->range,
+                      "the size of a vector or matrix (the value of constant '" + v->name.text +
+                          "') is too large: a size must be at most 9223372036854775807; give a smaller size");
         return -1;
       }
       diags.error("VectorDim", e->range,

@@ -243,6 +243,11 @@ TEST(TypeRules, AVectorSizeFromAConstantExpressionIsKnown) {
   // Through another constant.
   auto chain = checkText("interface I {\n  const k : nat = 2\n  const n : nat = k + 1\n  var v : vector(nat, n) = [| 1, 2 |]\n}");
   EXPECT_TRUE(hasDiag(*chain, "VarInitType", "")) << allDiags(*chain);
+  // A value that leaves 64 bits is reported, not taken as an unknown size.
+  auto huge = checkText("interface I {\n  const n : nat = 99999999999999999999 * 2\n  var v : vector(nat, n)\n}");
+  EXPECT_TRUE(hasDiag(*huge, "VectorDim", "is too large")) << allDiags(*huge);
+  auto product = checkText("interface I {\n  const n : nat = 9223372036854775807 * 2\n  var v : vector(nat, n)\n}");
+  EXPECT_TRUE(hasDiag(*product, "VectorDim", "is too large")) << allDiags(*product);
 }
 
 TEST(TypeRules, VectorAndMatrixProductsNeedMatchingSizes) {
