@@ -185,6 +185,12 @@ class SemanticsRun {
     return r;
   }
 
+  // A holding result counted on persistent sets says so: the count can be far below the model's.
+  void saySearchWasReduced(const check::CheckResult& r) {
+    if (r.stats.persistentSets && result_.message.empty())
+      result_.message = "states of persistent sets (--no-persistent-sets counts every state)";
+  }
+
   // The unary forms: `negated` flips the verdict; the counter-example of the plain form is the
   // witness of the negated one.
   void property() {
@@ -194,9 +200,7 @@ class SemanticsRun {
     if (!plan_.assertion->negated) {
       if (propertyHolds) {
         holds();
-        // The count is the reduced search's, which can be far below the model's.
-        if (r.stats.persistentSets && result_.message.empty())
-          result_.message = "states of persistent sets (--no-persistent-sets counts every state)";
+        saySearchWasReduced(r);
       } else {
         fails(behaviour(r));
       }
@@ -236,8 +240,7 @@ class SemanticsRun {
         fails(behaviour(r, entered));
       } else {
         holds();
-        if (r.stats.persistentSets && result_.message.empty())
-          result_.message = "states of persistent sets (--no-persistent-sets counts every state)";
+        saySearchWasReduced(r);
       }
     }
   }
